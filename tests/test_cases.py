@@ -73,6 +73,59 @@ def test_parallel_and_resume(tmp_path):
     assert (run / "0.008" / "alpha.particles").exists()
 
 
+def test_start_from_another_run(tmp_path):
+    """`run --start-from RUN:T` (a second realisation for pooled averages): the new run
+    has the source's history up to T and continues from its written fields; restarted
+    from the 8-digit fields, it tracks the source closely over a few steps."""
+    from foamlib import FoamFieldFile
+
+    name = "fluidisedBedKineticTheory"
+    src = cases.run_case(name, tmp_path / "a", end_time=0.006, write_interval=0.003, progress=False)
+    fork = cases.run_case(name, tmp_path / "b", end_time=0.006, start_from=(src, 0.003),
+                          progress=False)
+    assert not (fork / "log.twoPhaseEulerFoam").read_text().count("Time = 0.001\n")
+    ta, va = cases.load_series(src, "inletPressure")
+    tb, vb = cases.load_series(fork, "inletPressure")
+    np.testing.assert_array_equal(ta, tb)
+    early = ta <= 0.003 + 1e-12
+    np.testing.assert_array_equal(va[early], vb[early])      # the copied history
+    # seen: inlet p 1.2e-7 of its mean; mean |Δα| 2.7e-6, max 1.3e-4 at the sharp bed surface
+    assert np.max(np.abs(va - vb)) / np.mean(np.abs(va)) < 1e-5
+    a = np.asarray(FoamFieldFile(src / "0.006" / "alpha.particles").internal_field, dtype=float)
+    b = np.asarray(FoamFieldFile(fork / "0.006" / "alpha.particles").internal_field, dtype=float)
+    assert np.mean(np.abs(a - b)) < 1e-5 and np.max(np.abs(a - b)) < 1e-3
+    with pytest.raises(ValueError, match=r"no written time 0.002 \(written times > 0: 0.003, 0.006\)"):
+        cases.run_case(name, tmp_path / "c", start_from=(src, 0.002), progress=False)
+    with pytest.raises(ValueError, match="exclude each other"):
+        cases.run_case(name, tmp_path / "c", start_from=(src, 0.003), resume=True, progress=False)
+    assert main(["case", "run", name, "--run-dir", str(tmp_path / "c"), "--start-from", "x"]) == 2
+
+
+def test_solids_inventory_error_is_a_time_step_error(tmp_path):
+    """The solids inventory error of the bed is set by the time step, not by the linear
+    solvers' tolerances: over the first 0.02 s it is the same with the alpha
+    tolerance 1e-9 (the tutorial's) and 1e-12, and falls when Δt is halved, as a
+    consistent time discretisation must (measured: 1.14e-7 at Δt = 2e-4 s, 2.9e-8 at
+    1e-4 s, 7.3e-9 at 5e-5 s, i.e. second order from the packed start; in the
+    fluidised bed at 14 s, 1.3e-6 per 0.1 s, first order, also unchanged by alpha or
+    p_rgh tolerances 1000 times tighter: tutorials/fluidisedBed/README.md). The
+    written inventory has ~7e-9 relative resolution (8 digits)."""
+    def drift(label, dt, tol):
+        run = cases.run_case("fluidisedBed", tmp_path / label, end_time=0.02, write_interval=0.02,
+                             edits={"system/controlDict": {"deltaT": dt},
+                                    "system/fvSolution": {("solvers", '"alpha.*"', "tolerance"): tol}},
+                             progress=False)
+        _, v = cases.load_series(run, "solidsVolume")
+        return abs(v[-1] / v[0] - 1.0)
+
+    d_ref = drift("dt2e-4", 2e-4, 1e-9)
+    d_tol = drift("tol1e-12", 2e-4, 1e-12)
+    d_half = drift("dt1e-4", 1e-4, 1e-9)
+    assert d_ref > 2e-8                       # resolved: several written digits
+    assert abs(d_tol - d_ref) < 2e-8          # the tolerance does not matter
+    assert d_half < d_ref / 1.8               # at least first order in the time step
+
+
 def test_bed_height_definition():
     """Bed height on a synthetic column: α = 0.55 below 0.3 m, 0 above (half-cell crossing)."""
     y = (np.arange(100) + 0.5) / 100
@@ -147,11 +200,85 @@ def test_phase_pressure_force_on_synthetic_fields(tmp_path):
     assert cases.phase_pressure_force(d2, centres2)[0].size == 0   # not reconstructed
 
 
+def test_load_series_prefers_the_resumed_segment(tmp_path):
+    """A run interrupted after writing 1.0 s, whose process went on to 1.2 s before it
+    died, and resumed from 1.0 s: the joined series follows the resumed run after 1.0 s
+    (the interrupted process's 1.05-1.2 s rows belong to a trajectory that was lost)."""
+    def write(start, times, value):
+        d = tmp_path / "postProcessing" / "inletPressure" / start
+        d.mkdir(parents=True)
+        rows = "\n".join(f"{t:.2f}\t{value}" for t in times)
+        (d / "surfaceFieldValue.dat").write_text("# Time\tareaAverage(p)\n" + rows + "\n")
+
+    write("0", np.arange(1, 25) * 0.05, 1.0)        # 0.05 ... 1.20
+    write("1", np.arange(21, 41) * 0.05, 2.0)       # 1.05 ... 2.00
+    t, v = cases.load_series(tmp_path, "inletPressure")
+    np.testing.assert_allclose(t, np.arange(1, 41) * 0.05)
+    assert np.all(v[t <= 1.0 + 1e-9] == 1.0) and np.all(v[t > 1.0 + 1e-9] == 2.0)
+
+
+def test_pooled_time_average_of_independent_chains():
+    """Pooling independent correlated chains (AR(1), known mean 0 and known error).
+
+    Independent truths: the pooled mean is the sample-weighted mean of all values; its
+    error, √Σ(nᵢ/N)²sᵢ², agrees with the closed-form error of the pooled mean of
+    AR(1) chains and with the scatter over independent realisations, and the
+    2-sigma intervals cover the true mean about 95 % of the time."""
+    from scipy.signal import lfilter
+
+    rng = np.random.default_rng(6)
+    a, lengths, reps = 0.9, (3000, 5000), 200
+
+    def chain(n):
+        x = lfilter([1.0], [1.0, -a], rng.normal(size=n))
+        return x + rng.normal() / math.sqrt(1 - a * a) * a ** np.arange(1, n + 1)
+
+    def exact_var(n):   # variance of the mean of n stationary AR(1) values
+        k = np.arange(1, n)
+        return (1 + 2 * np.sum((1 - k / n) * a ** k)) / (1 - a * a) / n
+
+    N = sum(lengths)
+    truth = math.sqrt(sum((n / N) ** 2 * exact_var(n) for n in lengths))
+    means, ses, batch, cover = [], [], [], 0
+    for _ in range(reps):
+        xs = [chain(n) for n in lengths]
+        r = cases.pooled_time_average(xs)
+        assert r["mean"] == pytest.approx(np.mean(np.concatenate(xs)), abs=1e-12)
+        assert [c["samples"] for c in r["chains"]] == list(lengths)
+        assert r["standard_error_max"] >= max(r["standard_error"], *r["batch_means_standard_errors"].values())
+        means.append(r["mean"])
+        ses.append(r["standard_error"])
+        batch.append(list(r["batch_means_standard_errors"].values()))
+        cover += abs(r["mean"]) < 2 * r["standard_error"]
+    assert np.mean(ses) == pytest.approx(truth, rel=0.10)
+    # plain batch means: the longest batches (twice the blocking level) are within
+    # 10 % (seen: 0.94 of the truth); shorter ones are biased low for a positively
+    # correlated series (seen: 0.74, 0.86), never above the truth on average
+    assert all(len(b) == 3 for b in batch)
+    mb = np.mean(batch, axis=0) / truth
+    assert mb[2] == pytest.approx(1.0, abs=0.10)
+    assert mb[0] < mb[1] < mb[2] < 1.05
+    assert np.mean([max(s, *b) for s, b in zip(ses, batch)]) >= truth
+    assert np.std(means) == pytest.approx(truth, rel=0.20)
+    assert 0.90 <= cover / reps <= 0.99
+    with pytest.raises(ValueError, match="chain 1 has 5 values"):
+        cases.pooled_time_average([np.zeros(100), np.zeros(5)])
+    with pytest.raises(ValueError, match="no chains"):
+        cases.pooled_time_average([])
+
+
 def test_case_cli_errors(capsys):
     assert main(["case", "run", "noSuchCase"]) == 2
     assert "valid names" in capsys.readouterr().err
     assert main(["case", "run", "fluidisedBedKineticTheory", "--np", "0"]) == 2
     assert main(["case", "report", "fluidisedBedKineticTheory", "--run-dir", "/nonexistent"]) == 2
+    run = str(cases.TUTORIALS / "fluidisedBed")
+    assert main(["case", "report", "fluidisedBed", "--run-dir", run, "--pool", "nocolon"]) == 2
+    assert "RUN_DIR:T_START" in capsys.readouterr().err
+    assert main(["case", "report", "fluidisedBed", "--run-dir", run, "--pool", f"{run}:x"]) == 2
+    assert "'x' is not a number" in capsys.readouterr().err
+    assert main(["case", "report", "fluidisedBed", "--run-dir", run, "--pool", "/nonexistent:1"]) == 2
+    assert "/nonexistent" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("name", ["fluidisedBed", "reactingFluidisedBed"])

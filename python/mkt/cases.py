@@ -23,6 +23,11 @@ Definitions used in the report (see also tutorials/*/README.md):
   the run);
 * the standard error of the time-averaged Δp/W is estimated by block averaging
   (mkt.dem.stats.blocking); a slugging bed needs many seconds for it to fall to 1 %;
+  ``--pool RUN_DIR:T_START`` pools the average with independent runs of the same bed
+  (e.g. a second run resumed from a written time of the first: the flow is chaotic,
+  and the 8-digit rounding of the restart fields is enough for the two to part within
+  a few seconds — measured in tutorials/fluidisedBed/README.md; discard that part
+  with T_START);
 * phase-pressure force F: the upward force per area of the solvers' −pPrime ∇α term
   on the solids (``phase_pressure_force``, when the run writes ``pPrime``), from the
   written snapshots; reported beside Δp as a diagnostic (the other terms of the
@@ -110,7 +115,7 @@ def _case_info(name: str) -> CaseInfo:
 # running
 # =============================================================================
 
-def _set_entry(path: Path, key: str, value: Any) -> None:
+def _set_entry(path: Path, key: str | tuple[str, ...], value: Any) -> None:
     from foamlib import FoamFile
 
     FoamFile(path)[key] = value
@@ -136,13 +141,20 @@ def _latest_time(run_dir: Path) -> float:
 def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: int = 1,
              end_time: float | None = None, write_interval: float | None = None,
              resume: bool = False, progress: bool = True, timeout: float | None = None,
-             edits: dict[str, dict[str, Any]] | None = None, bar_position: int = 0) -> Path:
+             edits: dict[str, dict[str | tuple[str, ...], Any]] | None = None,
+             bar_position: int = 0,
+             start_from: tuple[str | os.PathLike[str], float] | None = None) -> Path:
     """Copy tutorial ``name`` to ``run_dir`` and run its Allrun; returns the run folder.
 
     ``end_time``/``write_interval`` shorten or change the run (system/controlDict of
-    the copy). ``edits`` = {relative file: {dotted key: value}} changes any other
-    dictionary entry of the copy (e.g. a coarser mesh for tests). ``resume=True``
+    the copy). ``edits`` = {relative file: {key: value}} changes any other
+    dictionary entry of the copy (e.g. a coarser mesh for tests); a nested entry's key
+    is a tuple, e.g. ("solvers", '"alpha.*"', "tolerance"). ``resume=True``
     continues an interrupted run from its latest time instead of starting afresh.
+    ``start_from=(other run folder, t)`` starts a new run from the written time t of
+    another run of the same case (its case files, mesh, the time directory t and its
+    function-object history up to t): a second, independent realisation of a chaotic
+    flow for pooled time averages (``mkt case report --pool``).
     """
     _case_info(name)
     if np_ < 1:
@@ -151,6 +163,11 @@ def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: i
         raise ValueError(f"--end-time = {end_time} must be > 0")
     run = (Path(run_dir) if run_dir is not None else ROOT / "runs" / name).resolve()
     control = run / "system" / "controlDict"
+    if start_from is not None:
+        if resume:
+            raise ValueError("--start-from and --resume exclude each other")
+        _fork_run(Path(start_from[0]).resolve(), float(start_from[1]), run)
+        resume = True
     if resume:
         if not control.exists():
             raise ValueError(f"--resume: run folder {str(run)!r} has no case to resume")
@@ -215,25 +232,67 @@ def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: i
     return run
 
 
+def _fork_run(source: Path, t: float, run: Path) -> None:
+    """Copy run ``source`` at its written time t to a new run folder ``run``."""
+    if not (source / "system" / "controlDict").exists():
+        raise ValueError(f"--start-from: {str(source)!r} is not a run folder (no system/controlDict)")
+    times = {float(p.name): p for p in _time_dirs(source)}
+    match = [v for k, v in times.items() if abs(k - t) <= 1e-9 * max(1.0, abs(t))]
+    if not match or t <= 0:
+        written = ", ".join(f"{k:g}" for k in sorted(times) if k > 0) or "none"
+        raise ValueError(f"--start-from: {str(source)!r} has no written time {t:g} "
+                         f"(written times > 0: {written})")
+    if run == source:
+        raise ValueError("--start-from: the new run folder is the source run")
+    if run.exists():
+        shutil.rmtree(run)
+
+    def ignore(folder: str, names: list[str]) -> list[str]:
+        if Path(folder) != source:
+            return []
+        return [n for n in names if n.startswith(("log.", "processor")) or n == "postProcessing"
+                or (_is_time(n) and float(n) != 0.0)]
+
+    shutil.copytree(source, run, ignore=ignore)
+    shutil.copytree(match[0], run / match[0].name)
+    # the function-object history up to t (load_series drops a segment's rows after
+    # the start of the next one, so the rows after t are superseded by the new run)
+    history = source / "postProcessing"
+    for fn in (history.iterdir() if history.is_dir() else []):
+        for start in fn.iterdir():
+            if _is_time(start.name) and float(start.name) <= t * (1 + 1e-12):
+                shutil.copytree(start, run / "postProcessing" / fn.name / start.name)
+
+
 # =============================================================================
 # reading results
 # =============================================================================
 
 def load_series(run: Path, function: str) -> tuple[np.ndarray, np.ndarray]:
     """Time series of a function object (postProcessing/<function>/<t>/*.dat), joined
-    across restarts; returns (time, value) with duplicate times removed."""
+    across restarts; returns (time, value), times strictly increasing.
+
+    A run that was interrupted and resumed from its latest written time has a segment
+    per start time; the interrupted process usually wrote past the time the next
+    segment restarts from. Its rows after that restart time are dropped: the resumed
+    run (started from the written fields) is the trajectory that continues."""
     base = run / "postProcessing" / function
     if not base.is_dir():
         raise ValueError(f"run {str(run)!r} has no postProcessing/{function}")
-    rows = []
-    for start in sorted(base.iterdir(), key=lambda p: float(p.name)):
-        for dat in sorted(start.glob("*.dat")):
-            data = np.loadtxt(dat, comments="#", ndmin=2)
-            if data.size:
-                rows.append(data[:, :2])
-    if not rows:
+    segments = []
+    for start in sorted((p for p in base.iterdir() if _is_time(p.name)), key=lambda p: float(p.name)):
+        rows = [np.loadtxt(dat, comments="#", ndmin=2)[:, :2] for dat in sorted(start.glob("*.dat"))]
+        rows = [r for r in rows if r.size]
+        if rows:
+            segments.append((float(start.name), np.concatenate(rows)))
+    if not segments:
         raise ValueError(f"run {str(run)!r}: postProcessing/{function} is empty")
-    data = np.concatenate(rows)
+    kept = []
+    for i, (_start, data) in enumerate(segments):
+        if i + 1 < len(segments):
+            data = data[data[:, 0] <= segments[i + 1][0] * (1 + 1e-12)]
+        kept.append(data)
+    data = np.concatenate(kept)
     t, idx = np.unique(data[:, 0], return_index=True)
     return t, data[idx, 1]
 
@@ -438,6 +497,111 @@ def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
     return np.array(ts), np.array(fs)
 
 
+def _solids_mass_and_weight(run: Path, rho_g: float) -> tuple[np.ndarray, float]:
+    """(solids mass series [kg], bed weight per area W [Pa] from the initial mass)."""
+    _length, area = _geometry(run)
+    _tv, vs = load_series(run, "solidsVolume")
+    rho_s = _solids_density(run)
+    mass = rho_s * vs
+    return mass, float(mass[0] * G * (1.0 - rho_g / rho_s) / area)
+
+
+def pooled_time_average(chains: list[np.ndarray]) -> dict[str, Any]:
+    """Time average of one quantity over independent runs ("chains") of the same case.
+
+    Each chain is a series sampled at the same constant interval. The pooled mean is
+    the sample-weighted mean Σ nᵢ x̄ᵢ / N; as the chains are independent, its standard
+    error is √(Σ (nᵢ/N)² sᵢ²), sᵢ the block-averaging error of chain i. Also returns
+    each chain's (n, mean, standard error) and, for two or more chains, the largest
+    |x̄ᵢ − pooled mean| in units of its own standard error (consistency of the chains).
+
+    A block-averaging error from a few blocks is itself uncertain (±1/√(2(k−1)) for k
+    blocks), so a second estimate is returned: batch means pooled over the chains
+    (batches of 2^(L−1), 2^L, 2^(L+1) values, L the blocking level of the longest
+    chain; sizes with at least 8 batches in all), SE = std(batch means)/√K. Batches
+    too short for the correlation time bias it low for a positively correlated
+    series and high for an oscillating one (a slugging bed's Δp: neighbouring 0.5 s
+    batch means correlate at −0.6), so ``standard_error_max``, the largest of all
+    these estimates, is the one to test a tolerance with.
+    """
+    from .dem.stats import blocking
+
+    if not chains:
+        raise ValueError("pooled_time_average: no chains")
+    xs, per = [], []
+    for i, x in enumerate(chains):
+        x = np.asarray(x, dtype=float)
+        if x.ndim != 1 or len(x) < 16:
+            raise ValueError(f"pooled_time_average: chain {i} has {x.size} values, needs >= 16")
+        xs.append(x)
+        per.append((len(x), float(np.mean(x)), _standard_error(x)))
+    n = np.array([c[0] for c in per], dtype=float)
+    m = np.array([c[1] for c in per])
+    se = np.array([c[2] for c in per])
+    w = n / n.sum()
+    mean = float(w @ m)
+    out: dict[str, Any] = {
+        "mean": mean, "standard_error": float(np.sqrt(w**2 @ se**2)),
+        "chains": [{"samples": int(a), "mean": b, "standard_error": c} for a, b, c in per]}
+    if len(per) > 1:
+        out["max_chain_deviation_in_standard_errors"] = float(np.max(np.abs(m - mean) / se))
+    level = blocking(xs[int(np.argmax(n))]).level
+    batch_se = {}
+    for size in (2 ** max(level - 1, 0), 2 ** level, 2 ** (level + 1)):
+        z = [x[len(x) % size:].reshape(-1, size).mean(axis=1) for x in xs if len(x) >= size]
+        z = np.concatenate(z) if z else np.array([])
+        if len(z) >= 8:
+            batch_se[int(size)] = float(np.std(z, ddof=1) / math.sqrt(len(z)))
+    out["batch_means_standard_errors"] = batch_se
+    out["standard_error_max"] = max([out["standard_error"], *batch_se.values()])
+    return out
+
+
+def _dp_over_weight(run: Path, t_start: float) -> tuple[np.ndarray, np.ndarray]:
+    """(t, Δp/W) of a bed run for t ≥ t_start; ValueError if fewer than 16 samples."""
+    t, dp, rho_g = pressure_drop(Path(run))
+    _mass, weight = _solids_mass_and_weight(Path(run), rho_g)
+    sel = t >= t_start
+    if np.count_nonzero(sel) < 16:
+        raise ValueError(f"run {str(run)!r}: fewer than 16 pressure-drop samples after "
+                         f"t = {t_start:g} s (it ends at {t[-1]:g} s)")
+    return t[sel], dp[sel] / weight
+
+
+def pooled_dp_over_weight(chains: list[tuple[Path, float]],
+                          figure: str | os.PathLike[str] | None = None) -> dict[str, Any]:
+    """Pooled time average of Δp/W over independent runs of one bed, each as
+    (run folder, start of its average [s]); see pooled_time_average. ``figure``: also
+    draw each run's running average with the pooled result and the ±3 % band (PNG)."""
+    series = [_dp_over_weight(run, t_start) for run, t_start in chains]
+    out = pooled_time_average([x for _t, x in series])
+    for c, (run, t_start), (t, _x) in zip(out["chains"], chains, series):
+        c.update(run=str(run), t_start=float(t_start), t_end=float(t[-1]))
+    if figure is not None:
+        plt = _plt()
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for (run, _ts), (t, x), c in zip(chains, series, out["chains"]):
+            running = np.cumsum(x) / np.arange(1, len(x) + 1)
+            ax.plot(t, running, lw=1.2, label=f"{Path(run).name}: running average from "
+                                              f"{c['t_start']:g} s, end {c['mean']:.4f} ± "
+                                              f"{c['standard_error']:.4f}")
+        t_last = max(float(t[-1]) for t, _x in series)
+        ax.errorbar([t_last], [out["mean"]], yerr=[2 * out["standard_error_max"]], fmt="ks",
+                    capsize=4, label=f"pooled: {out['mean']:.4f} ± {out['standard_error']:.4f} "
+                                     f"(bar: ±2 × the largest error estimate, "
+                                     f"{out['standard_error_max']:.4f})")
+        ax.axhline(1.0, color="k", ls="--", lw=1)
+        ax.axhspan(0.97, 1.03, color="0.85", zorder=0, label="Δp = W ± 3 %")
+        ax.set_ylim(0.85, 1.15)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(r"time average of $\Delta p / W$")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+        save_figure(fig, Path(figure))
+        plt.close(fig)
+    return out
+
+
 def _standard_error(x: np.ndarray) -> float:
     """Standard error of the time average of a correlated series (block averaging,
     mkt.dem.stats.blocking: the same method as the DEM statistics); NaN if too short."""
@@ -469,11 +633,7 @@ def bed_summary(run: Path, t_start: float | None = None,
     phase_pressure_force for this run when the caller has them already."""
     run = Path(run)
     t, dp, rho_g = drop if drop is not None else pressure_drop(run)
-    _length, area = _geometry(run)
-    tv, vs = load_series(run, "solidsVolume")
-    rho_s = _solids_density(run)
-    mass = rho_s * vs
-    weight = mass[0] * G * (1.0 - rho_g / rho_s) / area
+    mass, weight = _solids_mass_and_weight(run, rho_g)
     if t_start is None:
         t_start = 0.5 * float(t[-1])
     sel = t >= t_start
@@ -653,13 +813,22 @@ def _cmd_list(args: argparse.Namespace) -> int:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    start_from = None
+    if args.start_from:
+        path, sep, ts = args.start_from.rpartition(":")
+        if not sep or not path:
+            raise ValueError(f"--start-from {args.start_from!r}: expected RUN_DIR:TIME")
+        try:
+            start_from = (path, float(ts))
+        except ValueError:
+            raise ValueError(f"--start-from {args.start_from!r}: TIME {ts!r} is not a number") from None
     run = run_case(args.name, args.run_dir, np_=args.np, end_time=args.end_time,
                    write_interval=args.write_interval, resume=args.resume,
-                   progress=not args.quiet)
+                   progress=not args.quiet, start_from=start_from)
     print(f"finished: {run}")
     if args.report:
         return _cmd_report(argparse.Namespace(name=args.name, run_dir=str(run), out=None,
-                                              compare=args.compare, t_start=None))
+                                              compare=args.compare, t_start=None, pool=None))
     return 0
 
 
@@ -679,8 +848,32 @@ def _cmd_report(args: argparse.Namespace) -> int:
         if not Path(path).is_dir():
             raise ValueError(f"--compare run folder {path!r} does not exist")
         runs[label] = Path(path)
+    pool = []
+    for spec in args.pool or []:
+        path, sep, ts = spec.rpartition(":")
+        if not sep or not path:
+            raise ValueError(f"--pool {spec!r}: expected RUN_DIR:T_START")
+        try:
+            t_start = float(ts)
+        except ValueError:
+            raise ValueError(f"--pool {spec!r}: T_START {ts!r} is not a number") from None
+        if not Path(path).is_dir():
+            raise ValueError(f"--pool run folder {path!r} does not exist")
+        pool.append((Path(path), t_start))
     summaries = report(runs, out, args.t_start)
     _print_summaries(summaries)
+    if pool:
+        chains = [(run, summaries[args.name]["t_start_average"])] + pool
+        pooled = pooled_dp_over_weight(chains, figure=out / "pressure_drop_pooled.png")
+        summaries[args.name]["dp_over_weight_pooled"] = pooled
+        atomic_write_text(out / "summary.json", json.dumps(summaries, indent=2) + "\n")
+        for c in pooled["chains"]:
+            print(f"  chain {c['run']} ({c['t_start']:g}-{c['t_end']:g} s): dp/weight = "
+                  f"{c['mean']:.4f} ± {c['standard_error']:.4f}")
+        batch = ", ".join(f"{v:.4f}" for v in pooled["batch_means_standard_errors"].values())
+        print(f"  pooled over {len(chains)} independent runs: dp/weight = {pooled['mean']:.4f} "
+              f"± {pooled['standard_error']:.4f} (standard error; batch means: {batch}; "
+              f"largest {pooled['standard_error_max']:.4f}; pressure_drop_pooled.png)")
     print(f"report: {out}")
     return 0
 
@@ -740,6 +933,9 @@ def add_subparser(subparsers: argparse._SubParsersAction) -> None:
     q.add_argument("--write-interval", type=float, help="write interval, s")
     q.add_argument("--run-dir", help="run folder (default runs/NAME)")
     q.add_argument("--resume", action="store_true", help="continue an interrupted run from its latest time")
+    q.add_argument("--start-from", metavar="RUN_DIR:TIME",
+                   help="start from the written time TIME of another run of the same case "
+                        "(a second realisation of the flow, for `report --pool`)")
     q.add_argument("--report", action="store_true", help="write the report when finished")
     q.add_argument("--compare", action="append", metavar="[LABEL=]RUN_DIR",
                    help="with --report: overlay another run (repeatable)")
@@ -752,6 +948,10 @@ def add_subparser(subparsers: argparse._SubParsersAction) -> None:
     q.add_argument("--compare", action="append", metavar="[LABEL=]RUN_DIR",
                    help="overlay another run (repeatable), e.g. stock=runs/fluidisedBedKineticTheory")
     q.add_argument("--t-start", type=float, help="start of the time averages, s (default: half the run)")
+    q.add_argument("--pool", action="append", metavar="RUN_DIR:T_START",
+                   help="pool the time-averaged dp/weight with an independent run of the same "
+                        "bed, averaged from T_START s (repeatable); e.g. a second run resumed "
+                        "from a written time of the first, with its first seconds discarded")
     q.set_defaults(func=_cmd_report)
     q = sub.add_parser("compare", help="run a bed with the new model and with stock kinetic "
                                        "theory side by side, then report both",
