@@ -812,16 +812,19 @@ def _cmd_list(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_and_time(option: str, spec: str, what: str) -> tuple[Path, float]:
+    """Parse the RUN_DIR:<what> value of a CLI option."""
+    path, sep, ts = spec.rpartition(":")
+    if not sep or not path:
+        raise ValueError(f"{option} {spec!r}: expected RUN_DIR:{what}")
+    try:
+        return Path(path), float(ts)
+    except ValueError:
+        raise ValueError(f"{option} {spec!r}: {what} {ts!r} is not a number") from None
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
-    start_from = None
-    if args.start_from:
-        path, sep, ts = args.start_from.rpartition(":")
-        if not sep or not path:
-            raise ValueError(f"--start-from {args.start_from!r}: expected RUN_DIR:TIME")
-        try:
-            start_from = (path, float(ts))
-        except ValueError:
-            raise ValueError(f"--start-from {args.start_from!r}: TIME {ts!r} is not a number") from None
+    start_from = _run_and_time("--start-from", args.start_from, "TIME") if args.start_from else None
     run = run_case(args.name, args.run_dir, np_=args.np, end_time=args.end_time,
                    write_interval=args.write_interval, resume=args.resume,
                    progress=not args.quiet, start_from=start_from)
@@ -848,18 +851,10 @@ def _cmd_report(args: argparse.Namespace) -> int:
         if not Path(path).is_dir():
             raise ValueError(f"--compare run folder {path!r} does not exist")
         runs[label] = Path(path)
-    pool = []
-    for spec in args.pool or []:
-        path, sep, ts = spec.rpartition(":")
-        if not sep or not path:
-            raise ValueError(f"--pool {spec!r}: expected RUN_DIR:T_START")
-        try:
-            t_start = float(ts)
-        except ValueError:
-            raise ValueError(f"--pool {spec!r}: T_START {ts!r} is not a number") from None
-        if not Path(path).is_dir():
-            raise ValueError(f"--pool run folder {path!r} does not exist")
-        pool.append((Path(path), t_start))
+    pool = [_run_and_time("--pool", spec, "T_START") for spec in args.pool or []]
+    for path, _t in pool:
+        if not path.is_dir():
+            raise ValueError(f"--pool run folder {str(path)!r} does not exist")
     summaries = report(runs, out, args.t_start)
     _print_summaries(summaries)
     if pool:
@@ -950,8 +945,8 @@ def add_subparser(subparsers: argparse._SubParsersAction) -> None:
     q.add_argument("--t-start", type=float, help="start of the time averages, s (default: half the run)")
     q.add_argument("--pool", action="append", metavar="RUN_DIR:T_START",
                    help="pool the time-averaged dp/weight with an independent run of the same "
-                        "bed, averaged from T_START s (repeatable); e.g. a second run resumed "
-                        "from a written time of the first, with its first seconds discarded")
+                        "bed, averaged from T_START s (repeatable); e.g. a run started with "
+                        "`run --start-from`, its first seconds (still close to the source) discarded")
     q.set_defaults(func=_cmd_report)
     q = sub.add_parser("compare", help="run a bed with the new model and with stock kinetic "
                                        "theory side by side, then report both",
