@@ -61,6 +61,8 @@ PLATFORM_LIB = ROOT / "platform" / "lib"
 G = 9.81
 HEIGHT_THRESHOLD = 0.5 * 0.55
 """Bed surface: row-averaged solids fraction of half the initial packed value 0.55."""
+MIN_SERIES = 16
+"""Fewest values of a series whose time-average error is estimated (block averaging)."""
 
 __all__ = ["CASES", "run_case", "report", "load_series", "add_subparser"]
 
@@ -528,24 +530,24 @@ def pooled_time_average(chains: list[np.ndarray]) -> dict[str, Any]:
 
     if not chains:
         raise ValueError("pooled_time_average: no chains")
-    xs, per = [], []
-    for i, x in enumerate(chains):
-        x = np.asarray(x, dtype=float)
-        if x.ndim != 1 or len(x) < 16:
-            raise ValueError(f"pooled_time_average: chain {i} has {x.size} values, needs >= 16")
-        xs.append(x)
-        per.append((len(x), float(np.mean(x)), _standard_error(x)))
-    n = np.array([c[0] for c in per], dtype=float)
-    m = np.array([c[1] for c in per])
-    se = np.array([c[2] for c in per])
+    xs = [np.asarray(x, dtype=float) for x in chains]
+    for i, x in enumerate(xs):
+        if x.ndim != 1 or len(x) < MIN_SERIES:
+            raise ValueError(f"pooled_time_average: chain {i} has {x.size} values, "
+                             f"needs >= {MIN_SERIES}")
+    blocks = [blocking(x) for x in xs]
+    n = np.array([len(x) for x in xs], dtype=float)
+    m = np.array([b.mean for b in blocks])
+    se = np.array([b.sem for b in blocks])
     w = n / n.sum()
     mean = float(w @ m)
     out: dict[str, Any] = {
         "mean": mean, "standard_error": float(np.sqrt(w**2 @ se**2)),
-        "chains": [{"samples": int(a), "mean": b, "standard_error": c} for a, b, c in per]}
-    if len(per) > 1:
+        "chains": [{"samples": len(x), "mean": b.mean, "standard_error": b.sem}
+                   for x, b in zip(xs, blocks)]}
+    if len(xs) > 1:
         out["max_chain_deviation_in_standard_errors"] = float(np.max(np.abs(m - mean) / se))
-    level = blocking(xs[int(np.argmax(n))]).level
+    level = blocks[int(np.argmax(n))].level
     batch_se = {}
     for size in (2 ** max(level - 1, 0), 2 ** level, 2 ** (level + 1)):
         z = [x[len(x) % size:].reshape(-1, size).mean(axis=1) for x in xs if len(x) >= size]
@@ -558,12 +560,12 @@ def pooled_time_average(chains: list[np.ndarray]) -> dict[str, Any]:
 
 
 def _dp_over_weight(run: Path, t_start: float) -> tuple[np.ndarray, np.ndarray]:
-    """(t, Δp/W) of a bed run for t ≥ t_start; ValueError if fewer than 16 samples."""
+    """(t, Δp/W) of a bed run for t ≥ t_start; ValueError if fewer than MIN_SERIES samples."""
     t, dp, rho_g = pressure_drop(Path(run))
     _mass, weight = _solids_mass_and_weight(Path(run), rho_g)
     sel = t >= t_start
-    if np.count_nonzero(sel) < 16:
-        raise ValueError(f"run {str(run)!r}: fewer than 16 pressure-drop samples after "
+    if np.count_nonzero(sel) < MIN_SERIES:
+        raise ValueError(f"run {str(run)!r}: fewer than {MIN_SERIES} pressure-drop samples after "
                          f"t = {t_start:g} s (it ends at {t[-1]:g} s)")
     return t[sel], dp[sel] / weight
 
@@ -607,7 +609,7 @@ def _standard_error(x: np.ndarray) -> float:
     mkt.dem.stats.blocking: the same method as the DEM statistics); NaN if too short."""
     from .dem.stats import blocking
 
-    if len(x) < 16:
+    if len(x) < MIN_SERIES:
         return math.nan
     return blocking(np.asarray(x, dtype=float)).sem
 
