@@ -123,21 +123,21 @@ def _check_phi(phi: ArrayLike, phic: ArrayLike | None, regularised: bool,
 
 def g_CS(phi: ArrayLike) -> Array:
     """Carnahan–Starling radial distribution function at contact, Eq. (11), φ < 1."""
-    p = _check_phi(phi, None, regularised=False)
-    return (1.0 - 0.5 * p) / (1.0 - p) ** 3
+    return _gcs(_check_phi(phi, None, regularised=False))
 
 
 def g_CS_prime(phi: ArrayLike) -> Array:
     """dgCS/dφ = (5/2 − φ)/(1 − φ)⁴, φ < 1."""
-    p = _check_phi(phi, None, regularised=False)
-    return (2.5 - p) / (1.0 - p) ** 4
+    return _gcs_prime(_check_phi(phi, None, regularised=False))
 
 
 def _gcs(p: Array) -> Array:
+    """gCS of Eq. (11), unchecked."""
     return (1.0 - 0.5 * p) / (1.0 - p) ** 3
 
 
 def _gcs_prime(p: Array) -> Array:
+    """dgCS/dφ, unchecked."""
     return (2.5 - p) / (1.0 - p) ** 4
 
 
@@ -193,7 +193,7 @@ def g0_prime(phi: ArrayLike, mu: ArrayLike, params: Parameters = DEFAULT, *,
 
 def _g0_torquato(p: Array, phic: Array, phif: float, delta: float,
                  regularised: bool) -> tuple[Array, Array]:
-    gf = (1.0 - 0.5 * phif) / (1.0 - phif) ** 3
+    gf = _gcs(_arr(phif))
 
     def value(q: Array) -> Array:
         return np.where(q <= phif, _gcs(q), gf * (phic - phif) / (phic - np.maximum(q, phif)))
@@ -287,8 +287,12 @@ def J(phi: ArrayLike, e: ArrayLike, g0: ArrayLike) -> Array:
 
 def K(phi: ArrayLike, e: ArrayLike, g0: ArrayLike) -> Array:
     """K = (12/√π) φ² g0 (1 − e²), Eq. (6); ΓGD = (ρs/d) K T^(3/2), Eq. (3)."""
-    p, ee, g = _arr(phi), _arr(e), _arr(g0)
-    return (12.0 / SQRT_PI) * p * p * g * (1.0 - ee) * (1.0 + ee)
+    return _K(_arr(phi), _arr(g0), _arr(e))
+
+
+def _K(p: Array, g: Array, e: Array) -> Array:
+    """(12/√π) φ² g0 (1 − e²): K of Eq. (6) with e, K′ of Eq. (25) with eeff."""
+    return (12.0 / SQRT_PI) * p * p * g * (1.0 - e) * (1.0 + e)
 
 
 # =============================================================================
@@ -297,7 +301,11 @@ def K(phi: ArrayLike, e: ArrayLike, g0: ArrayLike) -> Array:
 
 def f(mu: ArrayLike, params: Parameters = DEFAULT) -> Array:
     """Frictional part of the effective restitution, f(μ) = fA μ exp(−fB μ), Eq. (23)."""
-    m = _check_nonnegative("mu", mu)
+    return _f(_check_nonnegative("mu", mu), params)
+
+
+def _f(m: Array, params: Parameters) -> Array:
+    """f(μ) of Eq. (23), unchecked."""
     return params.fA * m * np.exp(-params.fB * m)
 
 
@@ -316,9 +324,7 @@ def _Kprime_ratio(e: Array, ef: Array, fm: Array) -> Array:
 def K_prime(phi: ArrayLike, e: ArrayLike, mu: ArrayLike, g0: ArrayLike,
             params: Parameters = DEFAULT) -> Array:
     """K′ = (12/√π) φ² g0 (1 − eeff²), Eqs. (25), (26)."""
-    p, g = _arr(phi), _arr(g0)
-    ef = eeff(e, mu, params)
-    return (12.0 / SQRT_PI) * p * p * g * (1.0 - ef) * (1.0 + ef)
+    return _K(_arr(phi), _arr(g0), eeff(e, mu, params))
 
 
 def psi(e: ArrayLike, mu: ArrayLike, params: Parameters = DEFAULT) -> Array:
@@ -371,11 +377,19 @@ def M(phi: ArrayLike, e: ArrayLike, mu: ArrayLike, g0: ArrayLike,
     ee = _check_e(e)
     phic = params.phic(mu)
     p = _check_phi(phi, phic, regularised)
-    Jv = J(p, ee, g0)
     Kp = K_prime(p, ee, mu, g0, params)
+    return _M(J(p, ee, g0), Kp, _dense(p, phic, params.alpha1, params.deltaPhiReg,
+                                        regularised))[0]
+
+
+def _M(Jv: Array, Kp: Array, dense: Array) -> tuple[Array, Array]:
+    """M = max(J/K′, dense) of Eq. (30) and the product K′M = max(J, K′ dense).
+
+    K′M stays finite where K′ = 0 (M is then infinite).
+    """
     with np.errstate(divide="ignore"):
-        dil = Jv / Kp
-    return np.maximum(dil, _dense(p, phic, params.alpha1, params.deltaPhiReg, regularised))
+        Ms = np.maximum(Jv / Kp, dense)
+    return Ms, np.maximum(Jv, Kp * dense)
 
 
 def beta(phi: ArrayLike, e: ArrayLike, mu: ArrayLike, g0: ArrayLike,
@@ -388,13 +402,12 @@ def beta(phi: ArrayLike, e: ArrayLike, mu: ArrayLike, g0: ArrayLike,
     ee = _check_e(e)
     m = _check_nonnegative("mu", mu)
     _check_e_mu(ee, m)
-    p, g = _arr(phi), _arr(g0)
-    fm = params.fA * m * np.exp(-params.fB * m)
-    return _beta(p, ee, m, g, fm, params)
+    return _beta(_arr(phi), ee, m, _arr(g0), _f(m, params), params)
 
 
 def _beta(p: Array, e: Array, mu: Array, g: Array, fm: Array, params: Parameters,
           Jv: Array | None = None) -> Array:
+    """β of Eq. (38) as in :func:`beta`, unchecked; ``fm`` = f(μ), ``Jv`` = J if known."""
     if Jv is None:
         Jv = J(p, e, g)
     h = 1.0 + 2.0 * (1.0 + e) * p * g
@@ -416,6 +429,11 @@ def I_prime(gamma_dot: ArrayLike, d: ArrayLike, p: ArrayLike, rho_s: ArrayLike,
 def chi(I_prime: ArrayLike, params: Parameters = DEFAULT) -> Array:
     """Blending function χ = 1/((I0/I′)^1.5 + 1), Eq. (41) (χs = 1 − χ, Eq. 43)."""
     ip = _check_nonnegative("I_prime", I_prime)
+    return _chi(ip, params)
+
+
+def _chi(ip: Array, params: Parameters) -> Array:
+    """χ of Eq. (41), unchecked (1 at I′ = ∞, 0 at I′ = 0)."""
     with np.errstate(divide="ignore"):
         x = params.I0 / ip
     return 1.0 / (x ** params.chiExponent + 1.0)
@@ -423,7 +441,12 @@ def chi(I_prime: ArrayLike, params: Parameters = DEFAULT) -> Array:
 
 def B(beta: ArrayLike, chi: ArrayLike, params: Parameters = DEFAULT) -> Array:
     """Blended slope B(α, β) = α + (β − α)χ, Eq. (40)."""
-    return params.alpha + (_arr(beta) - params.alpha) * _arr(chi)
+    return _B(_arr(beta), _arr(chi), params)
+
+
+def _B(bt: Array, ch: Array, params: Parameters) -> Array:
+    """B of Eq. (40), unchecked."""
+    return params.alpha + (bt - params.alpha) * ch
 
 
 def eta(I_prime: ArrayLike, chi: ArrayLike, B: ArrayLike, etas: ArrayLike) -> Array:
@@ -614,7 +637,7 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
         etav = np.sqrt(Jv * Kv) / Hv
         tau = etav * pr
         with np.errstate(divide="ignore", invalid="ignore"):
-            Iv = gd * dd / np.sqrt(pr / rs)
+            Iv = I(gd, dd, pr, rs)
         return SteadyShear(
             phi=p0, T=T, p=pr, tau=tau, tau_s=np.zeros_like(p), tau_inertial=tau, eta=etav,
             I=Iv, Iprime=Iv / p, chi=nan, delta_tau=nan, delta_Gamma=np.ones_like(p),
@@ -627,19 +650,17 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
     if np.any(bad):
         raise ValueError("e = 1 with mu = 0: no dissipation and no steady state; "
                          "valid range e in (0, 1) or mu > 0")
-    fm = params.fA * m * np.exp(-params.fB * m)
+    fm = _f(m, params)
     ef = ee - fm
-    Kp = Kv * _Kprime_ratio(ee, ef, fm)
-    dense = _dense(p, phic, params.alpha1, delta, regularised)
-    Ms = np.maximum(Jv / Kp, dense)
-    KpM = np.maximum(Jv, Kp * dense)
+    Kp = _K(p, g, ef)
+    Ms, KpM = _M(Jv, Kp, _dense(p, phic, params.alpha1, delta, regularised))
     bt = _beta(p, ee, m, g, fm, params, Jv)
-    Ip = 1.0 / (p * np.sqrt(Hv * Ms))
-    ch = 1.0 / ((params.I0 / Ip) ** params.chiExponent + 1.0)
-    Bv = params.alpha + (bt - params.alpha) * ch
+    Ip = 1.0 / (p * np.sqrt(Hv * Ms))      # I′ of Eq. (35) at T = M(γ̇d)², p = ρs H T
+    ch = _chi(Ip, params)
+    Bv = _B(bt, ch, params)
     dtau = Bv / bt
-    dGam = Bv * np.sqrt(Hv) / (p * KpM)
-    etav = etas * (1.0 - ch) + Bv * Ip
+    dGam = delta_Gamma(p, Hv, Bv, KpM)
+    etav = eta(Ip, ch, Bv, etas)
     T = Ms * g2
     pr = rs * Hv * T
     p_star = Hv * Ms
@@ -735,13 +756,10 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
 
     Hv = H(pe, ee, g)
     Jv = J(pe, ee, g)
-    fm = params.fA * m * np.exp(-params.fB * m)
+    fm = _f(m, params)
     ef = ee - fm
-    Kp = (12.0 / SQRT_PI) * pe * pe * g * (1.0 - ef) * (1.0 + ef)
-    dense = _dense(pe, phic, params.alpha1, delta, True)
-    with np.errstate(divide="ignore"):
-        Ms = np.maximum(Jv / Kp, dense)
-    KpM = np.maximum(Jv, Kp * dense)
+    Kp = _K(pe, g, ef)
+    Ms, KpM = _M(Jv, Kp, _dense(pe, phic, params.alpha1, delta, True))
     bt = _beta(pe, ee, m, g, fm, params, Jv)
     ps = _psi(ee, m, params)
 
@@ -750,11 +768,11 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     gdd = gd * dd
     a = (params.I0 * pe * sqrtHT) ** n
     gn = gdd ** n
-    ch = gn / np.maximum(a + gn, VSMALL)
+    ch = gn / np.maximum(a + gn, VSMALL)      # Eq. (41) in the C++ form, finite at T = 0
     Ip = gdd / np.maximum(pe * sqrtHT, VSMALL)
-    Bv = params.alpha + (bt - params.alpha) * ch
+    Bv = _B(bt, ch, params)
     dtau = Bv / bt
-    dGam = Bv * np.sqrt(Hv) / (pe * KpM)
+    dGam = delta_Gamma(pe, Hv, Bv, KpM)
 
     pr = rs * Hv * Tv
     tau_s = etas * (1.0 - ch) * pr
