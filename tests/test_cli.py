@@ -64,3 +64,56 @@ def test_plot_rheology_writes_pngs(tmp_path):
     assert pngs == ["radial_g0.png", "rheology_mu0.1.png"]
     for p in tmp_path.glob("*.png"):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 10_000
+
+
+# ------------------------------------------- the one error path: mkt.cli.main
+def _raise(exc: BaseException):
+    def f(*args, **kwargs):
+        raise exc
+    return f
+
+
+@pytest.mark.parametrize("exc,status,word", [
+    (ValueError("x = 3 is outside the valid range [0, 1]"), 2, "error"),
+    (RuntimeError("solver stopped"), 1, "failed"),
+    (OSError("disk full"), 1, "failed"),
+    (KeyboardInterrupt(), 130, "interrupted"),
+])
+def test_every_subcommand_error_has_one_exit_status(monkeypatch, capsys, exc, status, word):
+    """The `dem` commands had their own main() without the RuntimeError/OSError branch
+    (a traceback); now mkt.cli.main handles every subcommand's exceptions."""
+    from mkt.dem import engine
+
+    monkeypatch.setattr(engine, "find_engine", _raise(exc))
+    assert main(["dem", "engine"]) == status
+    err = capsys.readouterr().err
+    assert err.startswith(f"mkt dem: {word}") and str(exc) in err and "Traceback" not in err
+
+
+def test_missing_engine_is_4_and_a_locked_campaign_3(monkeypatch, capsys):
+    from mkt.dem import campaign, engine
+
+    monkeypatch.setattr(engine, "find_engine", _raise(engine.EngineNotFound("mkt-liggghts not found")))
+    assert main(["dem", "engine"]) == 4
+    assert "mkt dem: error: mkt-liggghts not found" in capsys.readouterr().err
+    monkeypatch.setattr(campaign, "run_campaign",
+                        _raise(campaign.CampaignLocked("campaign is already being run")))
+    assert main(["dem", "run", "mu0_e0.9", "--no-progress"]) == 3
+    assert "mkt dem: error: campaign is already being run" in capsys.readouterr().err
+
+
+def test_python_m_mkt_dem_is_mkt_dem():
+    """`python -m mkt.dem` goes through the same main(): same status, same message."""
+    a = subprocess.run([sys.executable, "-m", "mkt.dem", "check", "/nonexistent.toml"],
+                       capture_output=True, text=True)
+    b = run("dem", "check", "/nonexistent.toml")
+    assert a.returncode == b.returncode == 2
+    assert a.stderr == b.stderr and "/nonexistent.toml" in a.stderr
+
+
+def test_errors_table():
+    from mkt.errors import Failed, Interrupted, Locked, MktError, ToolMissing, exit_status
+
+    assert [exit_status(e) for e in (Failed("a"), Locked("b"), ToolMissing("c"), Interrupted("d"),
+                                     MktError("e", code=7), ValueError(), KeyboardInterrupt(),
+                                     RuntimeError(), OSError())] == [1, 3, 4, 130, 7, 2, 130, 1, 1]

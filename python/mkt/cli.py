@@ -1,7 +1,10 @@
 """The ``mkt`` command: one entry point, subcommands, ``--help`` everywhere.
 
-Bad input ends with a one-line message naming the parameter, its value and the valid
-range, and exit status 2.
+Subcommands raise; :func:`main` is the one place that turns an exception into a
+one-line message on standard error and an exit status (the table in
+:mod:`mkt.errors`): bad input (``ValueError``, the message naming the parameter, its
+value and the valid range) 2, a failed run or check 1, a locked campaign 3, a missing
+external program 4, interrupted 130.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ import numpy as np
 
 from . import __version__
 from . import params as params_mod
+from .errors import MktError, exit_status, message_kind
 from .fileio import atomic_write_text
 
 # sub-command groups that live in their own modules; each exposes add_subparser()
@@ -181,20 +185,17 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run ``mkt ARGV``; return the exit status (the one place exceptions become one)."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
-    except ValueError as exc:
-        print(f"mkt {args.command}: error: {exc}", file=sys.stderr)
-        return 2
-    except (RuntimeError, OSError) as exc:
-        # a run that failed (solver, engine): its own message, no traceback
-        print(f"mkt {args.command}: failed: {exc}", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print(f"mkt {args.command}: interrupted", file=sys.stderr)
-        return 130
+    except (MktError, ValueError, RuntimeError, OSError, KeyboardInterrupt) as exc:
+        # the message only, no traceback: what failed, named by the code that raised
+        text = str(exc)
+        print(f"mkt {args.command}: {message_kind(exc)}{': ' + text if text else ''}",
+              file=sys.stderr)
+        return exit_status(exc)
 
 
 if __name__ == "__main__":

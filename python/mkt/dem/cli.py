@@ -1,8 +1,9 @@
 """``mkt dem``: LIGGGHTS homogeneous-shear campaigns (run, status, check, list, bench, engine).
 
-Plugged into the ``mkt`` command by mkt.cli through add_subparser().  Each command
-function returns the exit status; bad input raises ValueError (mkt.cli turns it into
-a one-line message and exit status 2).
+Plugged into the ``mkt`` command by mkt.cli through add_subparser().  The command
+functions raise (mkt.errors): bad input ValueError, a missing engine or mpirun
+ToolMissing, a campaign run by another process Locked, failed points Failed;
+mkt.cli.main turns them into a one-line message and the exit status.
 """
 from __future__ import annotations
 
@@ -11,17 +12,18 @@ import functools
 import os
 import sys
 
+from mkt.errors import Failed, Interrupted, Locked, ToolMissing
+
 
 def _engine_errors(fn):
-    """Missing engine / mpirun: a one-line message and exit status 4 instead of a traceback."""
+    """A missing engine or mpirun (the engine module's EngineNotFound) is ToolMissing."""
     @functools.wraps(fn)
     def wrapper(args: argparse.Namespace) -> int:
         from .engine import EngineNotFound
         try:
             return fn(args)
         except EngineNotFound as exc:
-            print(f"mkt dem: error: {exc}", file=sys.stderr)
-            return 4
+            raise ToolMissing(str(exc)) from exc
     return wrapper
 
 
@@ -38,16 +40,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
         rep = run_campaign(c, workers=args.workers, retry_failed=args.retry_failed,
                            extend=args.extend, progress=not args.no_progress)
     except CampaignLocked as exc:
-        print(f"mkt dem run: error: {exc}", file=sys.stderr)
-        return 3
+        raise Locked(str(exc)) from exc
     print(f"campaign {c.name}: {rep.done} finished, {rep.failed} failed, "
           f"{rep.skipped} already done/failed before; results in {c.output}")
     for f in rep.failures:
         print(f"  FAILED {f}")
     if rep.interrupted:
-        print("interrupted: run the same command again to resume", file=sys.stderr)
-        return 130
-    return 1 if rep.failed else 0
+        raise Interrupted("run the same command again to resume")
+    if rep.failed:
+        raise Failed(f"{rep.failed} state point(s) failed (listed above)")
+    return 0
 
 
 def _cmd_status(args: argparse.Namespace) -> int:
@@ -307,16 +309,7 @@ def add_subparser(subparsers) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Stand-alone entry point (``python -m mkt.dem``), same behaviour as ``mkt dem``."""
-    ap = argparse.ArgumentParser(prog="mkt")
-    sub = ap.add_subparsers(dest="command", required=True)
-    add_subparser(sub)
-    args = ap.parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except ValueError as exc:
-        print(f"mkt dem: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("mkt dem: interrupted", file=sys.stderr)
-        return 130
+    """``python -m mkt.dem ARGS`` (dem/__main__.py passes ``["dem", *ARGS]``): the one
+    ``mkt`` entry point, mkt.cli.main."""
+    from mkt.cli import main as mkt_main
+    return mkt_main(argv)

@@ -14,8 +14,9 @@
   (``tutorials/homogeneousShear``), Θ solved to steady state by the model's own
   transport equation, against :func:`mkt.model.steady_shear`.
 
-Exit status of the command: 0 all within tolerance, 1 a tolerance exceeded, 2 bad
-input or a missing program (message names it).
+Exit status of the command (mkt.cli.main): 0 all within tolerance, 1 a tolerance
+exceeded (``Failed``), 2 bad input or a missing program (``ValueError``, the message
+names it).
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import params as params_mod
+from ..errors import Failed
 from ..fileio import atomic_write_text
 from ..params import Parameters
 from ..tables import coefficient_dictionary
@@ -39,7 +41,7 @@ from . import references as refs
 from . import runner
 
 __all__ = ["Outcome", "verify_closures", "verify_stock", "verify_ras", "verify_steady_shear",
-           "add_subparser", "main"]
+           "add_subparser"]
 
 STOCK_ALPHA_MAX = 0.63
 STOCK_ALPHA_MIN_FRICTION = 0.5
@@ -239,7 +241,9 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     print(summary)
     atomic_write_text(out / "summary.txt", "\n\n".join(o.table for o in outcomes)
                       + "\n\n" + summary + "\n")
-    return 0 if nfail == 0 else 1
+    if nfail:
+        raise Failed(f"{nfail} of {len(outcomes)} checks FAILED (tables above; {out / 'summary.txt'})")
+    return 0
 
 
 def add_subparser(subparsers) -> None:
@@ -271,10 +275,3 @@ def add_subparser(subparsers) -> None:
                    help="output folder for tables, JSON and PNGs (default reports/verify)")
     p.set_defaults(func=_cmd_verify)
 
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="mkt")
-    sub = ap.add_subparsers(dest="command", required=True)
-    add_subparser(sub)
-    args = ap.parse_args(argv)
-    return args.func(args)
