@@ -5,7 +5,8 @@ the stock fluidisedBed tutorial and runs the solver: it must stop before the fir
 time step with OpenFOAM's "FOAM FATAL IO ERROR", the message must name the keyword
 and the dictionary file. Unknown model names give OpenFOAM's own message, whose
 list of valid names must contain the plug-in's models. A positive control
-(mu outside the table with muExtrapolation clamp) must run.
+(mu outside the table with muExtrapolation clamp) must run, and its log must show the
+time steps that the failing runs must not show.
 """
 from __future__ import annotations
 
@@ -18,6 +19,14 @@ from cpp_cases.foamcase import (FAMILIES, clone, cs_ras, lib_path, run, set_cont
                                 solver_ok, stock_kt_ras, write_turbulence)
 
 OK = "        e 0.8;\n        mu 0.3;\n"
+
+#: a time step of the solver's loop: the line "Time = <t>" that starts every step
+TIME_STEP = re.compile(r"^Time = \S+\s*$", re.M)
+
+
+def _time_steps(log: str) -> int:
+    """The number of time steps a solver log shows."""
+    return len(TIME_STEP.findall(log))
 
 
 def _ras(coeffs: str) -> str:
@@ -129,7 +138,7 @@ def _fail(base_case, tmp_path, body, family="twoPhaseEulerFoam"):
     write_turbulence(case, body)
     proc = run(case, [FAMILIES[family]["solver"]], "log.solver", check=False)
     assert proc.returncode != 0, f"the solver accepted:\n{body}"
-    assert "^Time = " not in proc.stdout
+    assert _time_steps(proc.stdout) == 0, proc.stdout[-3000:]   # stopped before the first step
     assert "FOAM FATAL IO ERROR" in proc.stdout, proc.stdout[-3000:]
     return proc.stdout[proc.stdout.index("FOAM FATAL IO ERROR"):]
 
@@ -171,6 +180,9 @@ def test_control_mu_outside_table_with_clamp_runs(base_case, tmp_path):
     write_turbulence(case, _ras(OK.replace("0.3", "1.5") + "        muExtrapolation clamp;\n"))
     proc = run(case, [FAMILIES[family]["solver"]], "log.solver")
     assert solver_ok(proc.stdout)
+    # the negative control of _fail's "no time step": this run's log shows its steps
+    # (endTime 0.0004 s at the tutorial's fixed deltaT 2e-4 s: exactly two)
+    assert _time_steps(proc.stdout) == 2, proc.stdout[-3000:]
     m = re.search(r"phic\(mu\) = ([0-9.eE+-]+), etas\(mu\) = ([0-9.eE+-]+)", proc.stdout)
     assert m and float(m.group(1)) == pytest.approx(0.581, abs=1e-15)
     assert float(m.group(2)) == pytest.approx(0.405, abs=1e-15)
