@@ -76,9 +76,26 @@ def test_reduced_steady_shear_through_the_ras_model(family, tmp_path):
     o = verify.verify_steady_shear(DEFAULT, reduced=True, out=tmp_path, family=family)
     assert o.passed, o.table
     byname = {r.name: r for r in o.results}
+    # measured on the reduced set (twoPhaseEuler / reacting): max relative error
+    # T 7.2e-9 / 3.7e-9, p 2.9e-8 / 1.5e-8, tau/p 1.6e-9 / 8.1e-10
     for q in ("T", "p", "tau/p"):
-        assert byname[q].max_rel <= 1e-4
-    assert o.extra["steadiness"] < 1e-6 and o.extra["homogeneity"] < 1e-6
+        assert byname[q].max_rel <= 1e-7, (q, byname[q].max_rel)
+    assert o.extra["steadiness"] < 1e-7 and o.extra["homogeneity"] < 1e-8
+
+
+def test_reduced_steady_shear_detects_a_wrong_constant(tmp_path):
+    """Negative control: alpha1 (Eq. 27) 1e-5 relative too large in the C++ dictionary
+    raises the dense steady temperature by ~1e-5 (T ∝ alpha1 on the dense branch): the
+    check fails, although the error is well below the former tolerance 1e-4."""
+    coeffs = tmp_path / "wrong"
+    coeffs.write_text(coefficient_dictionary(DEFAULT).replace(
+        "alpha1           0.06;", "alpha1           0.0600006;"))
+    assert "0.0600006" in coeffs.read_text()
+    o = verify.verify_steady_shear(DEFAULT, coeffs, reduced=True, out=tmp_path / "out",
+                                   family="twoPhaseEuler")
+    byname = {r.name: r for r in o.results}
+    assert not o.passed and not byname["T"].passed, o.table
+    assert 3e-6 < byname["T"].max_rel < 1e-4, o.table
 
 
 def test_cli_bad_input_exits_2_naming_the_parameter(tmp_path):

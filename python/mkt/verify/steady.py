@@ -32,9 +32,10 @@ from . import compare as cmp
 from . import points as pts_mod
 from . import runner
 
-TOL_STEADY = 1e-4
+TOL_STEADY = 1e-6
 REASON_STEADY = ("steady state of the transport equation (time-converged over 300 strain "
-                 "units; drag damping ~1e-8, alpha drift ~1e-10); aim of issue 4")
+                 "units; drag damping ~1e-8, alpha drift ~1e-9, amplified in p near phic); "
+                 "measured max 8.1e-7 (p, mu = 1, phi = 0.58) over the full set")
 RHO_S, D, GAMMA_DOT = 2500.0, 1e-3, 100.0
 NZ = 4
 
