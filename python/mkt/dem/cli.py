@@ -283,6 +283,9 @@ def add_subparser(subparsers) -> None:
     q = sub.add_parser("list", help="list the campaigns in dem_calibration/campaigns/")
     q.set_defaults(func=_cmd_list)
 
+    from .flow_cli import add_flow_subparser  # Couette and chute: mkt dem flow ...
+    add_flow_subparser(sub)
+
     q = sub.add_parser("engine", help="show the LIGGGHTS driver in use and its version")
     q.set_defaults(func=_cmd_engine)
 

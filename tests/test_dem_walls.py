@@ -1,0 +1,158 @@
+"""Wall-bounded DEM flows (mkt.dem.flows, mkt.dem.walls): geometry, a tiny Couette cell
+and a tiny chute through the runner, checked against conservation laws and statics."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mkt.dem.flows import (FlowCase, FlowSettings, FlowSetup, load_flow_campaign,
+                           read_wall_dump, run_flow, wall_velocity_error)
+from mkt.dem.walls import fill, floor_layer, rough_wall, sphere_volume_below
+
+
+# ---------------------------------------------------------------------------------------
+# geometry (no engine)
+
+def test_sphere_slab_volumes_add_up_to_the_sphere():
+    rng = np.random.default_rng(3)
+    zc = rng.uniform(0.0, 10.0, 50)
+    edges = np.linspace(-1.0, 11.0, 25)
+    below = sphere_volume_below(zc[:, None], 0.5, edges[None, :])
+    per_bin = below[:, 1:] - below[:, :-1]
+    assert np.allclose(per_bin.sum(axis=1), math.pi / 6.0, rtol=1e-12)
+    # a centred slab of half-width r/2 holds 11/16 of the sphere (closed form)
+    v = sphere_volume_below(0.0, 0.5, 0.25) - sphere_volume_below(0.0, 0.5, -0.25)
+    assert v == pytest.approx(11.0 / 16.0 * math.pi / 6.0, rel=1e-12)
+
+
+def test_walls_and_fill_do_not_overlap_and_the_floor_has_no_hole():
+    rng = np.random.default_rng(5)
+    lx = ly = 7.0
+    bottom = rough_wall(lx, ly, 1.0, 1.0, +1, 0.45, rng)
+    top = rough_wall(lx, ly, 1.0, 9.0, -1, 0.45, rng)
+    flow = fill(150, lx, ly, 2.001, 7.999, 1.0, rng)
+    x = np.vstack([bottom, top, flow])
+    d = x[:, None, :] - x[None, :, :]
+    d[..., 0] -= lx * np.round(d[..., 0] / lx)
+    d[..., 1] -= ly * np.round(d[..., 1] / ly)
+    r = np.sqrt((d ** 2).sum(-1)) + 2.0 * np.eye(len(x))
+    assert r.min() >= 1.0 - 1e-9
+    # floor: touching rows; a sphere of diameter d passes a hole only if the largest
+    # empty circle in the plane has a radius >= d: sample the plane finely
+    fl = floor_layer(lx, ly, 1.0, 0.0)
+    g = np.stack(np.meshgrid(np.linspace(0, lx, 141), np.linspace(0, ly, 141)), -1).reshape(-1, 2)
+    dd = g[:, None, :] - fl[None, :, :2]
+    dd[..., 0] -= lx * np.round(dd[..., 0] / lx)
+    dd[..., 1] -= ly * np.round(dd[..., 1] / ly)
+    largest_gap = np.sqrt((dd ** 2).sum(-1)).min(axis=1).max()
+    assert largest_gap < 1.0
+
+
+def test_bad_input_is_refused_naming_the_parameter():
+    with pytest.raises(ValueError, match="theta"):
+        FlowCase("chute", e=0.9, mu=0.5, theta=75.0, h=10.0)
+    with pytest.raises(ValueError, match="theta"):
+        FlowCase("chute", e=0.9, mu=0.5, theta=0.0, h=10.0)
+    with pytest.raises(ValueError, match="h = 0"):
+        FlowCase("chute", e=0.9, mu=0.5, theta=20.0, h=0.0)
+    with pytest.raises(ValueError, match="h = -3"):
+        FlowCase("chute", e=0.9, mu=0.5, theta=20.0, h=-3.0)
+    with pytest.raises(ValueError, match="H = 2"):
+        FlowCase("couette", e=0.9, mu=0.5, H=2.0, phi=0.3)
+    with pytest.raises(ValueError, match="phi"):
+        FlowCase("couette", e=0.9, mu=0.5, H=20.0, phi=0.7)
+    with pytest.raises(ValueError, match="e = 1.2"):
+        FlowCase("couette", e=1.2, mu=0.5, H=20.0, phi=0.3)
+    with pytest.raises(ValueError, match="kind"):
+        FlowCase("hopper", e=0.9, mu=0.5)
+    with pytest.raises(ValueError, match="unknown run setting"):
+        FlowSettings.from_dict({"lx": 10.0, "gap": 3})
+    with pytest.raises(ValueError, match="do not fit"):
+        fill(10_000, 4.0, 4.0, 2.0, 5.0, 1.0, np.random.default_rng(1))
+
+
+def test_the_committed_campaign_files_are_valid():
+    root = Path(__file__).resolve().parents[1] / "dem_calibration" / "campaigns"
+    files = sorted(root.glob("validation_c*.toml"))
+    assert files
+    for f in files:
+        c = load_flow_campaign(f)
+        assert c.cases and c.kind in ("couette", "chute")
+
+
+# ---------------------------------------------------------------------------------------
+# the engine
+
+@pytest.fixture(scope="module")
+def engine(tmp_path_factory) -> Path:
+    """mkt-liggghts: the installed one, else built now (never skipped)."""
+    from mkt.dem import engine as eng
+    return eng.ensure_engine(tmp_path_factory.mktemp("engine-build"))
+
+
+TINY = dict(lx=5.7, ly=5.7, snapshot_time=0.1, min_transient_time=0.5, mser_batch_time=0.1,
+            thermo_time=0.5)
+
+
+@pytest.mark.liggghts
+def test_tiny_couette_walls_momentum_balance_and_resume(engine, tmp_path):
+    case = FlowCase("couette", e=0.9, mu=0.5, H=6.0, phi=0.4)
+    fs = FlowSettings(chunk_time=1.5, max_time=4.5, min_time=4.5, **TINY)
+    su = FlowSetup.derive(case, fs)
+    wd = tmp_path / "c"
+    r = run_flow(case, fs, 10007, wd, engine=engine)
+    assert r["status"] == "done", r.get("error")
+    assert r["metadata"]["chunks"] == 3
+    # the walls kept their prescribed velocity +-U (and no rotation) to round-off
+    snaps = read_wall_dump(wd / "walls_2.txt")
+    assert len(snaps) == 2 and len(snaps[0]) == r["metadata"]["N_atoms"] - su.n_flow
+    assert wall_velocity_error(snaps, su.wall_speed) < 1e-12
+    assert set(np.unique(snaps[0][:, 1])) == {2.0, 3.0}
+    # negative control: the check sees a wrong wall speed
+    assert wall_velocity_error(snaps, 1.01 * su.wall_speed) > 1e-3
+    # every flowing particle stays between the walls (particle count conserved)
+    with np.load(wd / "profile_0002.npz") as z:
+        n_per_snapshot = z["sums"][:, :, 0].sum(axis=1)
+        vol_per_snapshot = z["sums"][:, :, 1].sum(axis=1)
+    assert np.all(n_per_snapshot == su.n_flow)
+    assert np.allclose(vol_per_snapshot, su.n_flow * math.pi / 6.0, rtol=1e-9)
+    g = r["global"]
+    # momentum balance: the shear stress on both walls is the same (time average)
+    imb = g["tau_imbalance"]
+    assert abs(imb["mean"]) < 4.0 * imb["sem"] + 0.05 * g["tau_wall"]["mean"]
+    assert g["tau_wall"]["mean"] > 0 and g["p_wall"]["mean"] > 0
+    # the mean velocity profile is odd about the centre: -U side below, +U side above
+    ux = [u for u in r["profiles"]["ux"]["mean"] if u is not None]
+    assert ux[0] < 0 < ux[-1]
+    # resume: a second call finds the finished chunks and runs nothing
+    r2 = run_flow(case, fs, 10007, wd, engine=engine)
+    assert r2["metadata"]["chunks"] == 3
+    assert r2["global"]["tau_wall"]["mean"] == pytest.approx(g["tau_wall"]["mean"], rel=1e-12)
+    # another seed in the same workdir is refused
+    with pytest.raises(ValueError, match="seed"):
+        run_flow(case, fs, 10009, wd, engine=engine)
+
+
+@pytest.mark.liggghts
+def test_tiny_chute_below_the_friction_angle_stops_with_basal_tau_over_p_tan_theta(
+        engine, tmp_path):
+    theta = 12.0
+    case = FlowCase("chute", e=0.9, mu=0.5, theta=theta, h=3.0)
+    fs = FlowSettings(chunk_time=10.0, max_time=60.0, min_time=0.0, stop_speed=1e-3,
+                      reference_shear_rate=0.3, **TINY)
+    su = FlowSetup.derive(case, fs)
+    r = run_flow(case, fs, 10007, tmp_path / "s", engine=engine)
+    assert r["status"] == "done", r.get("error")
+    assert r["state"] == "stopped", (r["state"], r["stop_reason"])
+    g = r["global"]
+    # statics (Newton): the base carries the layer's weight, tau/p = tan(theta)
+    assert g["mu_base"]["mean"] == pytest.approx(math.tan(math.radians(theta)), abs=2e-3)
+    w = su.n_flow * su.mass * math.cos(math.radians(theta)) / (fs.lx * fs.ly)
+    assert g["p_b"]["mean"] == pytest.approx(w, rel=2e-3)
+    # negative control: not the tangent of a nearby angle
+    assert abs(g["mu_base"]["mean"] - math.tan(math.radians(theta + 1.0))) > 0.01
+    # no flowing particle left the box above the base and all are counted
+    assert r["metadata"]["N_atoms"] > su.n_flow
