@@ -24,7 +24,7 @@ from .errors import MktError, exit_status, message_kind
 from .fileio import atomic_write_text
 
 # sub-command groups that live in their own modules; each exposes add_subparser()
-_PLUGINS = ("mkt.dem.cli", "mkt.verify", "mkt.cases")
+_PLUGINS = ("mkt.dem.cli", "mkt.verify", "mkt.cases", "mkt.validation.cli")
 
 
 def _load_params(path: str | None) -> params_mod.Parameters:

@@ -1,0 +1,279 @@
+"""Homogeneous cooling: DEM (mkt.validation.dem_cooling) against the model's cooling ODE.
+
+Without shear (γ̇ = 0) and gradients the Θ balance of the model reduces to
+
+    (3/2) φ ρs dT/dt = −Γ(φ, T),
+
+and every model here has Γ = (ρs/d) K_m T^(3/2) with a T-independent K_m, so the
+solution is Haff's law
+
+    T^(−1/2)(t) = T0^(−1/2) + s t,   s = K_m/(3 φ d),   s* = s d = K_m/(3 φ)
+
+(s in 1/m, s* dimensionless; T per unit mass in m²/s²).  The models:
+
+* ``paper``  Table I with the paper's constants: Γ = (ρs/d) K′ T^(3/2) δΓ (Eq. 50),
+             K′ with eeff of Eqs. (22)–(26), δΓ at γ̇ = 0 (χ = 0, B = α: the
+             dense-regime correction, whatever φ) — from mkt.model.source_terms;
+* ``refit``  the same with the DEM refit (dem_calibration/fit/params.json);
+* ``stock``  OpenFOAM v1912's stock kineticTheory as the stock bed
+             (tutorials/fluidisedBedKineticTheory) has it: the Lun et al. (1984)
+             dissipation 12(1 − e²) φ² ρs g0 Θ^(3/2)/(d√π) = (ρs/d) K T^(3/2) with the
+             real e (friction ignored) and the SinclairJackson g0 (alphaMax 0.62);
+* ``GD``     Garzó–Dufty, Eq. (3): K of Eq. (6) with the Carnahan–Starling g0 and the real
+             e (the engine-sanity reference for frictionless DEM; equal to stock with
+             radialModel CarnahanStarling).
+
+:func:`solve_ode` integrates the ODE numerically with Γ from the model (a check on the
+closed form, tests/test_validation_cooling.py).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import model, stock
+from ..dem.inputs import REPO_ROOT
+from ..params import DEFAULT, Parameters
+from ..params import load as load_params
+from .records import Record
+
+CASE = "cooling"
+MODELS = ("paper", "refit", "stock", "GD")
+REFIT_FILE = REPO_ROOT / "dem_calibration" / "fit" / "params.json"
+DATA_DIR = REPO_ROOT / "dem_calibration" / "data" / "validation" / "cooling"
+FIGURE_DIR = REPO_ROOT / "docs" / "figures" / "validation"
+STOCK_ALPHA_MAX = 0.62  # the stock bed's SinclairJackson alphaMax
+
+
+def params_for(name: str) -> Parameters:
+    """Parameter set of model ``name`` ('paper' or 'refit')."""
+    if name == "paper":
+        return DEFAULT
+    if name == "refit":
+        return load_params(REFIT_FILE)
+    raise ValueError(f"model = {name!r} has no parameter set: valid are 'paper', 'refit'")
+
+
+def Gamma(name: str, phi: float, T: float, e: float, mu: float, d: float = 1.0,
+          rho_s: float = 1.0) -> float:
+    """Dissipation rate Γ [W/m³] of model ``name`` at γ̇ = 0 (module doc)."""
+    if name in ("paper", "refit"):
+        st = model.source_terms(phi, T, 0.0, e, mu, d, rho_s, params_for(name))
+        return float(st.Gamma)
+    if name == "GD":
+        return float(rho_s / d * model.K(phi, e, model.g_CS(phi)) * T ** 1.5)
+    if name == "stock":
+        g = stock.g0_SinclairJackson(phi, STOCK_ALPHA_MAX)
+        return float(rho_s / d * model.K(phi, e, g) * T ** 1.5)
+    raise ValueError(f"model = {name!r} is unknown: valid models are {', '.join(MODELS)}")
+
+
+def s_star(name: str, phi: float, e: float, mu: float) -> float:
+    """Scaled cooling rate s* = s d = Γ d/(3 φ ρs T^(3/2)) of model ``name`` (Haff's law)."""
+    return Gamma(name, phi, 1.0, e, mu) / (3.0 * phi)
+
+
+def haff_T(t: np.ndarray, T0: float, s: float) -> np.ndarray:
+    """Closed form T(t) = (T0^(−1/2) + s t)^(−2) [m²/s²], s in 1/m, t in s."""
+    return (T0 ** -0.5 + s * np.asarray(t, dtype=float)) ** -2
+
+
+def solve_ode(name: str, phi: float, e: float, mu: float, T0: float, t_end: float, *,
+              d: float = 1.0, rho_s: float = 1.0, rtol: float = 1e-10,
+              t_eval: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Integrate (3/2) φ ρs dT/dt = −Γ(T) with scipy's solve_ivp (LSODA... here DOP853).
+
+    Returns (t [s], T [m²/s²]).  Γ is evaluated by the model at every step (no closed form
+    used).
+    """
+    from scipy.integrate import solve_ivp
+
+    def rhs(_t: float, y: np.ndarray) -> list[float]:
+        return [-Gamma(name, phi, max(y[0], 0.0), e, mu, d, rho_s) / (1.5 * phi * rho_s)]
+
+    sol = solve_ivp(rhs, (0.0, t_end), [T0], method="DOP853", rtol=rtol, atol=1e-14 * T0,
+                    t_eval=t_eval, dense_output=False)
+    if not sol.success:
+        raise RuntimeError(f"cooling ODE failed: {sol.message}")
+    return sol.t, sol.y[0]
+
+
+# ---------------------------------------------------------------------------- DEM data
+def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
+    """The committed DEM points (status done), sorted by (e, μ, φ)."""
+    from .dem_cooling import load_results
+    pts = load_results(data_dir)
+    return sorted(pts, key=lambda d: (d["state"]["e"], d["state"]["mu"], d["state"]["phi"]))
+
+
+def records(points: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> list[Record]:
+    """One record per DEM point and model: quantity s_star."""
+    out = []
+    for p in points:
+        st = p["state"]
+        state = {"phi": st["phi"], "e": st["e"], "mu": st["mu"],
+                 "N": p["box"]["N"], "L_over_d": round(p["box"]["L_over_d"], 2)}
+        for m in models:
+            out.append(Record.compare(CASE, m, "s_star", state, p["s_star"], p["s_star_se"],
+                                      s_star(m, st["phi"], st["e"], st["mu"])))
+    return out
+
+
+def haff_gd_check(recs: list[Record], phi_max: float = 0.3, tol: float = 0.05
+                  ) -> tuple[bool, list[Record]]:
+    """Engine sanity: frictionless DEM against GD (CS g0) for φ ≤ phi_max: (all within tol,
+    the records concerned)."""
+    sel = [r for r in recs if r.model == "GD" and r.state["mu"] == 0.0
+           and r.state["phi"] <= phi_max + 1e-12]
+    ok = bool(sel) and all(r.rel_error is not None and abs(r.rel_error) <= tol for r in sel)
+    return ok, sel
+
+
+# ---------------------------------------------------------------------------- figures
+_COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0"}
+
+
+def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
+    """s* against φ per (e, μ): DEM ± 2 se beside the four models."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..fileio import save_figure
+
+    es = sorted({p["state"]["e"] for p in points}) or [0.7, 0.9]
+    mus = sorted({p["state"]["mu"] for p in points}) or [0.0, 0.1, 0.5]
+    fig, axes = plt.subplots(len(es), len(mus), figsize=(4 * len(mus), 3.3 * len(es)),
+                             squeeze=False, sharex=True)
+    phis = np.linspace(0.02, 0.55, 80)
+    for i, e in enumerate(es):
+        for j, mu in enumerate(mus):
+            ax = axes[i][j]
+            for m in MODELS:
+                ax.plot(phis, [s_star(m, f, e, mu) for f in phis], color=_COLORS[m], label=m)
+            sel = [p for p in points if p["state"]["e"] == e and p["state"]["mu"] == mu]
+            if sel:
+                ax.errorbar([p["state"]["phi"] for p in sel], [p["s_star"] for p in sel],
+                            yerr=[2 * p["s_star_se"] for p in sel], fmt="ko", ms=4,
+                            capsize=2, label="DEM (±2 se)")
+            ax.set_yscale("log")
+            ax.set_title(f"e = {e}, μ = {mu}")
+            if i == len(es) - 1:
+                ax.set_xlabel("φ")
+            if j == 0:
+                ax.set_ylabel("s* = d · dT^(−1/2)/dt")
+            ax.grid(alpha=0.3, which="both")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("Homogeneous cooling rate: DEM against the models (γ̇ = 0)")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+    return path
+
+
+def plot_curves(points: list[dict[str, Any]], e: float, mu: float, path: Path) -> Path:
+    """T^(−1/2)/T0^(−1/2) against t* for every φ at (e, μ): DEM replicas, the fitted
+    line over the fit window, the models' Haff lines from the window start, the onset."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..fileio import save_figure
+
+    sel = [p for p in points if p["state"]["e"] == e and p["state"]["mu"] == mu]
+    n = max(len(sel), 1)
+    cols = min(3, n)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+    for ax, p in zip(axes.flat, sel):
+        phi = p["state"]["phi"]
+        for k, rep in enumerate(p["replicas"]):
+            t = np.array(rep["series"]["t_star"])
+            y = 1.0 / np.sqrt(np.array(rep["series"]["T_star"]))
+            ax.plot(t, y, ".", ms=2, color="0.5", label="DEM" if k == 0 else None)
+            f = rep["fit"]
+            if f:
+                tt = np.array([f["t_start_star"], f["t_end_star"]])
+                ax.plot(tt, f["intercept_star"] + f["s_star"] * tt, "k-", lw=1.2,
+                        label="DEM fit" if k == 0 else None)
+            if rep["onset_time_star"] is not None:
+                ax.axvline(rep["onset_time_star"], color="m", ls=":", lw=1,
+                           label="onset" if k == 0 else None)
+        f0 = p["replicas"][0]["fit"]
+        if f0:
+            t0 = f0["t_start_star"]
+            y0 = f0["intercept_star"] + f0["s_star"] * t0
+            tmax = max(max(r["series"]["t_star"]) for r in p["replicas"])
+            tt = np.array([t0, tmax])
+            for m in MODELS:
+                ax.plot(tt, y0 + s_star(m, phi, e, mu) * (tt - t0), color=_COLORS[m], lw=1,
+                        label=m)
+        ax.set_title(f"φ = {phi}, N = {p['box']['N']}, L = {p['box']['L_over_d']:.1f} d",
+                     fontsize=9)
+        ax.set_xlabel("t √T0 / d")
+        ax.set_ylabel("(T/T0)^(−1/2)")
+        top = max(max(1.0 / np.sqrt(np.array(r["series"]["T_star"]))) for r in p["replicas"])
+        ax.set_ylim(0.9, 1.15 * top)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(sel):]:
+        ax.axis("off")
+    if sel:
+        axes.flat[0].legend(fontsize=7)
+    fig.suptitle(f"Homogeneous cooling, e = {e}, μ = {mu}: DEM, fit and Haff lines of the models")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+    return path
+
+
+# ---------------------------------------------------------------------------- entry points
+def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> list[Record]:
+    """Records from the committed DEM data (and the committed OpenFOAM 0-D results, if
+    any); figures into ``figures`` (None: none)."""
+    pts = load_dem(data_dir)
+    recs = records(pts)
+    from . import foam_cooling
+    recs += foam_cooling.load_records()
+    if figures is not None:
+        figures = Path(figures)
+        plot_rates(pts, figures / "cooling_rates.png")
+        for e in sorted({p["state"]["e"] for p in pts}):
+            for mu in sorted({p["state"]["mu"] for p in pts}):
+                plot_curves(pts, e, mu, figures / f"cooling_curves_e{e}_mu{mu}.png")
+    return recs
+
+
+def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR) -> list[Record]:
+    """Run (resume) the DEM campaign, then the OpenFOAM 0-D runs; the records and figures."""
+    from . import dem_cooling, foam_cooling
+    c = dem_cooling.load_campaign()
+    counts = dem_cooling.run_campaign(c, progress=progress)
+    if counts["interrupted"]:
+        raise KeyboardInterrupt
+    foam_cooling.run_all(progress=progress)
+    return report(figures=figures)
+
+
+def summary(recs: list[Record]) -> str:
+    """Text summary: the Haff/GD engine check and the models' error ranges."""
+    ok, sel = haff_gd_check(recs)
+    lines = []
+    if sel:
+        errs = [r.rel_error for r in sel if r.rel_error is not None]
+        lines.append(f"engine sanity (frictionless DEM vs GD, CS g0, phi <= 0.3): "
+                     f"{'PASS' if ok else 'FAIL'} (5 %): rel. error "
+                     f"{100 * min(errs):+.1f} % ... {100 * max(errs):+.1f} % "
+                     f"over {len(sel)} points")
+    for m in MODELS:
+        errs = [r.rel_error for r in recs if r.model == m and r.quantity == "s_star"
+                and r.rel_error is not None]
+        if errs:
+            worst = max(errs, key=abs)
+            lines.append(f"{m:6s}: s* rel. error {100 * min(errs):+.1f} % ... "
+                         f"{100 * max(errs):+.1f} % (worst {100 * worst:+.1f} %, "
+                         f"median |err| {100 * float(np.median(np.abs(errs))):.1f} %)")
+    return "\n".join(lines) + ("\n" if lines else "")
