@@ -233,14 +233,12 @@ def fit(data: Data, start: Parameters = DEFAULT) -> FitResult:
         ds = data.subset(sel)
         g0d = model.g0(ds.phi, ds.mu, p)
         Jd = model.J(ds.phi, ds.e, g0d)
-        Kd = model.K(ds.phi, ds.e, g0d)
         n_mu = len(set(ds.mu.tolist()))
         free_b = n_mu >= 2
 
         def r2(x):
-            fA, fB = x[0], (x[1] if free_b else p.fB)
-            ef = ds.e - fA * ds.mu * np.exp(-fB * ds.mu)
-            Kp = Kd * (1 - ef) * (1 + ef) / ((1 - ds.e) * (1 + ds.e))
+            trial = p.replace(fA=float(x[0]), fB=float(x[1]) if free_b else p.fB)
+            Kp = model.K_prime(ds.phi, ds.e, ds.mu, g0d, trial)        # Eqs. (23), (25)
             return (np.log(Jd / Kp) - np.log(ds.T_star)) / (ds.T_star_err / ds.T_star)
 
         x0 = [p.fA, p.fB] if free_b else [p.fA]
@@ -275,12 +273,6 @@ def fit(data: Data, start: Parameters = DEFAULT) -> FitResult:
     ds = data.subset(sel)
     Ip = 1.0 / (ds.phi * np.sqrt(ds.p_star))
     g0d = model.g0(ds.phi, ds.mu, p)
-    Jd = model.J(ds.phi, ds.e, g0d)
-    Hd = model.H(ds.phi, ds.e, g0d)
-    fmu = p.fA * ds.mu * np.exp(-p.fB * ds.mu)
-    ef = ds.e - fmu
-    KoverKp = np.where(fmu == 0, 1.0, (1 - ds.e) * (1 + ds.e) / ((1 - ef) * (1 + ef)))
-    base = ds.phi * Jd * np.sqrt(KoverKp / Hd)          # β/ψ
     idx = np.array([mus.index(m) for m in ds.mu])
     frictional = bool(np.any(ds.mu > 0))
     free_psiB = frictional and len(set(ds.e[ds.mu > 0].tolist())) >= 3
@@ -291,17 +283,14 @@ def fit(data: Data, start: Parameters = DEFAULT) -> FitResult:
         x0 += [p.psiA, p.psiC] + ([p.psiB] if free_psiB else [])
 
     def r4(x):
-        I0, alpha = x[0], x[1]
+        trial = p.replace(I0=float(x[0]), alpha=float(x[1]))
         etas = x[2:2 + len(mus)][idx]
         if frictional:
-            psiA, psiC = x[2 + len(mus)], x[3 + len(mus)]
-            psiB = x[4 + len(mus)] if free_psiB else p.psiB
-            psi = 1 + psiA * (1 - ds.e ** 2) ** (-psiB) * (1 - np.exp(-psiC * ds.mu))
-        else:
-            psi = 1.0
-        beta = psi * base
-        chi = 1.0 / ((I0 / Ip) ** p.chiExponent + 1.0)
-        eta = etas * (1 - chi) + (alpha + (beta - alpha) * chi) * Ip
+            trial = trial.replace(psiA=float(x[2 + len(mus)]), psiC=float(x[3 + len(mus)]),
+                                  psiB=float(x[4 + len(mus)]) if free_psiB else p.psiB)
+        beta = model.beta(ds.phi, ds.e, ds.mu, g0d, trial)           # Eqs. (32), (38)
+        chi = model.chi(Ip, trial)                                    # Eq. (41)
+        eta = model.eta(Ip, chi, model.B(beta, chi, trial), etas)     # Eqs. (40), (42)
         return (eta - ds.eta) / ds.eta_err
 
     lo = [1e-3, 0.0] + [0.0] * len(mus) + ([0.0, 0.0] + ([0.0] if free_psiB else []) if frictional else [])
