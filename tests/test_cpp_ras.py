@@ -1,6 +1,6 @@
 """The RAS model ChialvoSundaresan in both solver families' fluidisedBed tutorial.
 
-Checks (issue 3):
+Checks:
   - 0.1 s of simulated time (500 steps) without NaN, serial and with mpirun -np 2
     (simple and hierarchical decomposition), for twoPhaseEulerFoam and
     reactingTwoPhaseEulerFoam;
@@ -29,7 +29,7 @@ from mkt.params import DEFAULT, Parameters
 
 E, MU = 0.8, 0.3
 MAX_NUT = 1000.0
-LONG = 0.1  # the issue's 0.1 s of simulated time
+LONG = 0.1  # 0.1 s of simulated time (500 steps)
 
 
 def _setup(base_case, d, family, coeffs, *, end, write_interval=None):

@@ -1,4 +1,4 @@
-"""The NumPy reference model against independent truths (issue 2).
+"""The NumPy reference model against independent truths.
 
 Closed-form limits (Chapman–Enskog, Carnahan–Starling), the paper's own recovery
 statements (GD in the dilute frictionless limit), the dense scalings the model is

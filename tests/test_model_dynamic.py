@@ -1,4 +1,4 @@
-"""The dynamic model's per-cell source terms against its steady state (issue 2).
+"""The dynamic model's per-cell source terms against its steady state.
 
 With δτ and δΓ as implemented, the energy balance γ̇ τinertial = Γ must hold at
 T = M(γ̇d)², and τ/p must equal Eq. (42), to round-off, over a grid of φ, e and μ.

@@ -1,4 +1,4 @@
-"""Behaviour outside the model's range (issue 2, item 6; docs/model.md).
+"""Behaviour outside the model's range (docs/model.md).
 
 Property-based tests over the valid domain (finite, positive), continuity of the
 regularisation where it joins the model, and the documented errors for bad input.
