@@ -1,0 +1,160 @@
+"""The 1-D boundary-value problems of mkt.validation.bvp against independent truths:
+closed forms (homogeneous shear from mkt.model.steady_shear, stock kinetic theory's
+homogeneous balance written out here, the Bagnold chute), the momentum balance of the
+chute (hydrostatic pressure integral, tau/p = tan theta), the energy balance of the
+Theta equation (wall fluxes = net dissipation), and bad input."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mkt import model, stock
+from mkt.validation import bvp
+
+E, MU = 0.9, 0.5
+H, U = 0.01, 0.5          # gamma_dot = 100 1/s
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return bvp.material("paper", E, MU)
+
+
+@pytest.fixture(scope="module")
+def hot_wall(paper):
+    hom = bvp.couette_homogeneous(paper, H, U, 0.3)
+    return bvp.couette(paper, H, U, 0.3, Theta_wall=0.5 * float(hom.Theta[0]), tol=1e-7)
+
+
+@pytest.mark.parametrize("variant", ["paper", "refit"])
+def test_couette_zero_flux_is_steady_shear(variant):
+    """Zero-flux walls: the BVP reproduces mkt.model.steady_shear (Eqs. 29, 42, 1)."""
+    m = bvp.material(variant, E, MU)
+    pr = bvp.couette(m, H, U, 0.4, tol=1e-8)
+    ss = model.steady_shear(0.4, E, MU, m.params, 2 * U / H, m.d, m.rho_s)
+    assert np.allclose(pr.Theta, float(ss.T), rtol=1e-9, atol=0)
+    assert np.allclose(pr.phi, 0.4, rtol=1e-9)
+    assert np.allclose(pr.p, float(ss.p), rtol=1e-9)
+    assert np.allclose(pr.tau, float(ss.tau), rtol=1e-8)
+    assert np.allclose(pr.u, -U + 2 * U * pr.z / H, rtol=0, atol=1e-9 * U)
+
+
+def test_couette_zero_flux_stock_closed_form():
+    """Stock kineticTheory: rho_s nu gd^2 = 12(1-e^2) phi^2 rho_s g0 Theta^1.5/(d sqrt(pi)),
+    nu = nu1 sqrt(Theta) (Gidaspow), so Theta = nu1 gd^2 d sqrt(pi)/(12(1-e^2)phi^2 g0)."""
+    m = bvp.material("stock", E, MU)
+    pr = bvp.couette(m, H, U, 0.3, tol=1e-8)
+    g0 = stock.g0_CarnahanStarling(0.3)
+    nu1 = stock.nu_Gidaspow(0.3, 1.0, g0, m.rho_s, m.d, E)
+    gd = 2 * U / H
+    T = nu1 * gd ** 2 * m.d * math.sqrt(math.pi) / (12 * (1 - E ** 2) * 0.3 ** 2 * g0)
+    assert np.allclose(pr.Theta, T, rtol=1e-9)
+
+
+def test_couette_fixed_wall_balances(paper, hot_wall):
+    """Fixed wall Theta: p and tau uniform, mean phi kept, Theta symmetric, u odd, q = kappa
+    dTheta/dz (finite differences), and the energy balance q(h) - q(0) = int (Gamma - Jvis)."""
+    pr = hot_wall
+    Tw = pr.info["Theta_wall"]
+    assert pr.Theta[0] == pytest.approx(Tw, rel=1e-12) and pr.Theta[-1] == pytest.approx(Tw, rel=1e-12)
+    assert np.ptp(pr.p) / pr.p.mean() < 1e-10
+    assert np.ptp(pr.tau) / pr.tau.mean() < 1e-10
+    assert pr.bulk_phi == pytest.approx(0.3, rel=1e-5)
+    # colder walls: Theta lowest and phi highest at the walls (p = rho_s H(phi) Theta uniform)
+    assert pr.Theta.max() > 1.5 * Tw and pr.phi[0] > pr.phi[len(pr.phi) // 2]
+    zr = H - pr.z[::-1]
+    assert np.allclose(np.interp(pr.z, zr, pr.Theta[::-1]), pr.Theta, rtol=1e-4)
+    assert np.allclose(np.interp(pr.z, zr, -pr.u[::-1]), pr.u, atol=1e-5 * U)
+    dT = np.gradient(pr.Theta, pr.z, edge_order=2)
+    mid = slice(5, -5)
+    assert np.allclose(pr.q[mid], (pr.kappa * dT)[mid], rtol=2e-3, atol=1e-3 * np.abs(pr.q).max())
+    net = np.trapezoid(pr.Gamma - pr.Jvis, pr.z)
+    assert pr.q[-1] - pr.q[0] == pytest.approx(net, rel=1e-4)
+    # negative control: the homogeneous state does not satisfy this wall condition
+    assert abs(float(bvp.couette_homogeneous(paper, H, U, 0.3).Theta[0]) - Tw) > 0.4 * Tw
+
+
+def test_couette_phi_balance(paper):
+    """balance='phi' (the solver's pPrime grad(phi) = 0): phi uniform, p not."""
+    pr = bvp.couette(paper, H, U, 0.3, Theta_wall=0.0015, balance="phi", tol=1e-7)
+    assert np.allclose(pr.phi, 0.3)
+    assert np.ptp(pr.p) / pr.p.mean() > 0.1
+    assert np.ptp(pr.tau) / pr.tau.mean() < 1e-10
+
+
+def test_chute_local_is_bagnold(paper):
+    """Zero-flux chute: each layer in steady shear at phi_theta, tau/p = tan theta,
+    u = (2/3) A (h^1.5 - (h - z)^1.5)."""
+    th = 25.0
+    pr = bvp.chute_local(paper, 0.02, th, g=9.81)
+    ph = bvp.phi_theta(paper, th)
+    ss = model.steady_shear(ph, E, MU, paper.params, pr.gamma_dot[:-1], paper.d, paper.rho_s,
+                            regularised=True)
+    assert float(ss.eta[0]) == pytest.approx(math.tan(math.radians(th)), rel=1e-9)
+    assert np.allclose(pr.Theta[:-1], ss.T, rtol=1e-9)
+    assert np.allclose(pr.Gamma[:-1], pr.Jvis[:-1], rtol=1e-9)
+    p_w = paper.rho_s * 9.81 * math.cos(math.radians(th)) * ph * (0.02 - pr.z)
+    assert np.allclose(pr.p, p_w, rtol=1e-9, atol=1e-9)
+    # u'' from the closed form against finite differences of u
+    assert np.allclose(np.gradient(pr.u, pr.z)[1:-20], pr.gamma_dot[1:-20], rtol=1e-3)
+
+
+def test_chute_bvp_momentum_balance(paper):
+    """The BVP with a hot base: tau/p = tan theta everywhere, and the hydrostatic pressure
+    integral p(z) = p_top + rho_s g cos(theta) int_z^h phi (trapezoid, independent)."""
+    th, h, ptop = 25.0, 0.02, 50.0
+    loc = bvp.chute_local(paper, h, th, p_top=ptop)
+    pr = bvp.chute(paper, h, th, p_top=ptop, Theta_base=2 * float(loc.Theta[0]), tol=1e-7)
+    assert np.allclose(pr.tau / pr.p, math.tan(math.radians(th)), rtol=1e-10)
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (pr.phi[1:] + pr.phi[:-1]) * np.diff(pr.z))])
+    above = cum[-1] - cum
+    p_w = ptop + paper.rho_s * 9.81 * math.cos(math.radians(th)) * above
+    assert np.allclose(pr.p, p_w, rtol=2e-5)
+    assert abs(pr.u[0]) < 1e-12 and np.all(np.diff(pr.u) > 0)
+    assert pr.Theta[0] == pytest.approx(2 * float(loc.Theta[0]), rel=1e-10)
+    assert abs(pr.q[-1]) < 1e-9 * np.abs(pr.q).max() + 1e-30
+
+
+def test_theta_stop(paper):
+    """The local model flows only above atan(eta_s(mu)) (Eq. 42 at phi -> phic)."""
+    ts = bvp.theta_stop(paper)
+    assert ts == pytest.approx(math.degrees(math.atan(0.382)), abs=0.2)
+    assert bvp.phi_theta(paper, ts - 0.5) is None
+    assert bvp.phi_theta(paper, ts + 1.0) is not None
+    with pytest.raises(bvp.NoSolution, match="no steady uniform flow"):
+        bvp.chute_local(paper, 0.02, ts - 1.0)
+
+
+def test_gamma_dot_inversion(paper):
+    """gamma_dot_from_tau inverts source_terms' tau on the increasing branch; below the
+    minimum stress ratio it refuses."""
+    phi = np.array([0.1, 0.3, 0.55])
+    T = np.array([1e-3, 2e-3, 5e-4])
+    gd = np.array([50.0, 80.0, 30.0])
+    st = model.source_terms(phi, T, gd, E, MU, paper.d, paper.rho_s)
+    assert np.allclose(bvp.gamma_dot_from_tau(paper, phi, T, st.tau), gd, rtol=1e-9)
+    emin, _ = bvp.eta_min(paper, phi)
+    assert np.all(emin < 0.382)
+    with pytest.raises(bvp.NoSolution, match="below the model's minimum stress ratio"):
+        bvp.gamma_dot_from_tau(paper, phi, T, 0.9 * emin * st.p)
+    assert np.allclose(bvp.phi_from_p(paper, st.p, T), phi, rtol=1e-12)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: bvp.material("foo", E, MU), "variant = 'foo'"),
+    (lambda: bvp.material("paper", 1.2, MU), r"e = 1.2 is outside the valid range \(0, 1\)"),
+    (lambda: bvp.material("paper", E, -0.1), r"mu = -0.1 is outside"),
+    (lambda: bvp.couette(bvp.material("paper", E, MU), -1.0, U, 0.3), r"h = -1.0 is outside"),
+    (lambda: bvp.couette(bvp.material("paper", E, MU), H, U, 0.7), r"phi_mean = 0.7 is outside"),
+    (lambda: bvp.couette(bvp.material("paper", E, MU), H, U, 0.3, balance="x"), "balance = 'x'"),
+    (lambda: bvp.couette(bvp.material("paper", E, MU), H, U, 0.3, Theta_wall=-1.0),
+     r"Theta_wall = -1.0 is outside"),
+    (lambda: bvp.chute(bvp.material("paper", E, MU), 0.02, 95.0, p_top=1.0), r"theta = 95.0"),
+    (lambda: bvp.chute(bvp.material("paper", E, MU), 0.02, 25.0, p_top=0.0), r"p_top = 0.0"),
+])
+def test_bad_input(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
