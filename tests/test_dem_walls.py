@@ -28,6 +28,56 @@ def test_sphere_slab_volumes_add_up_to_the_sphere():
     assert v == pytest.approx(11.0 / 16.0 * math.pi / 6.0, rel=1e-12)
 
 
+def _write_dump(path, snaps):
+    with open(path, "w") as fh:
+        for step, a in snaps:
+            fh.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n{len(a)}\n"
+                     "ITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n0 1\n"
+                     "ITEM: ATOMS id z vx vy vz c_sa[1] c_sa[2] c_sa[3] c_sa[5]\n")
+            np.savetxt(fh, a, fmt="%.10g")
+
+
+def test_binned_profiles_recover_a_known_shear_flow(tmp_path):
+    """Synthetic snapshots: u_x = G z, Gaussian fluctuations of variance T0 per component,
+    uniform positions, a contact stress of known mean: the profiles return G z, T0 (not
+    T0 + (G dz)^2/36: the shear across a bin is not temperature), phi and P."""
+    from mkt.dem.flows import bin_dump, profiles
+    rng = np.random.default_rng(11)
+    G, T0, n, nsnap = 2.0, 0.05, 4000, 40
+    snaps = []
+    for k in range(nsnap):
+        z = rng.uniform(2.0, 8.0, n)
+        v = rng.normal(0.0, math.sqrt(T0), (n, 3))
+        v[:, 0] += G * z
+        s = np.column_stack([np.full(n, -1.5), np.full(n, -1.5), np.full(n, -1.5),
+                             np.full(n, 0.3)])
+        snaps.append((100 * (k + 1), np.column_stack([np.arange(1, n + 1), z, v, s])))
+    _write_dump(tmp_path / "d.txt", snaps)
+    edges = np.linspace(0.0, 10.0, 11)
+    steps, sums = bin_dump(tmp_path / "d.txt", edges, math.pi / 6.0, after_step=100)
+    assert len(steps) == nsnap - 1  # the snapshot at step <= after_step is skipped
+    fs = FlowSettings(lx=10.0, ly=10.0)
+
+    class Su:  # the two attributes profiles() uses
+        mass = math.pi / 6.0
+        edges = np.linspace(0.0, 10.0, 11)
+    pr = profiles(steps, sums, 0, fs, Su)
+    inner = [i for i, zc in enumerate(pr["z"]) if 3.0 < zc < 7.0]
+    for i in inner:
+        zc = pr["z"][i]
+        assert pr["ux"]["mean"][i] == pytest.approx(G * zc, abs=4 * pr["ux"]["sem"][i] + 1e-3)
+        assert pr["T"]["mean"][i] == pytest.approx(T0, abs=4 * pr["T"]["sem"][i])
+        assert pr["dux_dz"]["mean"][i] == pytest.approx(G, rel=0.05)
+        # 400 centres per unit height in a 10 x 10 box: phi = 4 (pi/6)... per snapshot
+        assert pr["phi"]["mean"][i] == pytest.approx(n / 6.0 / 100.0 * math.pi / 6.0, rel=0.03)
+        # contact stress: -sum s / V = 1.5 per particle / V_bin; kinetic part rho phi T
+        nb = n / 6.0
+        assert pr["p_contact"]["mean"][i] == pytest.approx(1.5 * nb / 100.0, rel=0.05)
+    # negative control: without the in-bin gradient the bias would have been detectable
+    bias = (G * 1.0) ** 2 / 36.0
+    assert bias > 10 * max(pr["T"]["sem"][i] for i in inner)
+
+
 def test_walls_and_fill_do_not_overlap_and_the_floor_has_no_hole():
     rng = np.random.default_rng(5)
     lx = ly = 7.0

@@ -156,6 +156,13 @@ def _cmd_list(args: argparse.Namespace) -> int:
 
     for f in sorted(CAMPAIGN_DIR.glob("*.toml")):
         try:
+            import tomllib
+            if "kind" in tomllib.loads(f.read_text()):
+                from .flows import load_flow_campaign  # mkt dem flow (Couette, chute)
+                fc = load_flow_campaign(f)
+                print(f"{f.stem:24s} {len(fc.cases):3d} {fc.kind} cases (mkt dem flow)  "
+                      f"{fc.description}")
+                continue
             c = load_campaign(f)
             print(f"{f.stem:24s} {len(c.points):3d} points  {c.description}")
         except ValueError as exc:

@@ -54,7 +54,7 @@ KINDS = ("couette", "chute")
 PHI_REF = 0.6            # chute: depth h by particle count at this solids fraction
 N_RECORD_COLUMNS = 11    # step, F_bottom(3), F_top(3), ke, vcm(3)
 BIN_FIELDS = ("n", "vol", "vx", "vy", "vz", "vxx", "vyy", "vzz", "vxz",
-              "sxx", "syy", "szz", "sxz")
+              "sxx", "syy", "szz", "sxz", "z", "zz", "zvx", "zvz")
 
 
 def _check(name: str, value: Any, ok: bool, valid: str) -> None:
@@ -380,7 +380,8 @@ def bin_dump(path: Path, edges: np.ndarray, mass: float, radius: float = 0.5,
     Returns (steps, sums) with sums of shape (snapshots, bins, len(BIN_FIELDS)):
     n (particle centres in the bin), vol (sphere volume inside the bin, exact caps),
     sums of v_a, of v_a v_b (xx, yy, zz, xz) and of the per-atom contact stress s_ab
-    (pressure x volume, LAMMPS sign).  Snapshots at steps <= after_step are skipped
+    (pressure x volume, LAMMPS sign), and of z, z^2, z v_x, z v_z (for the mean-velocity
+    gradient inside a bin).  Snapshots at steps <= after_step are skipped
     (the first snapshot of a continued chunk repeats the last of the previous one).
     """
     steps, out = [], []
@@ -407,7 +408,8 @@ def bin_dump(path: Path, edges: np.ndarray, mass: float, radius: float = 0.5,
             ii = idx[ok]
             cols = [np.ones(ok.sum()), None, v[ok, 0], v[ok, 1], v[ok, 2],
                     v[ok, 0] ** 2, v[ok, 1] ** 2, v[ok, 2] ** 2, v[ok, 0] * v[ok, 2],
-                    s[ok, 0], s[ok, 1], s[ok, 2], s[ok, 3]]
+                    s[ok, 0], s[ok, 1], s[ok, 2], s[ok, 3],
+                    z[ok], z[ok] ** 2, z[ok] * v[ok, 0], z[ok] * v[ok, 2]]
             for c, col in enumerate(cols):
                 if col is not None:
                     res[:, c] = np.bincount(ii, weights=col, minlength=nb)
@@ -560,7 +562,9 @@ def profiles(steps: np.ndarray, sums: np.ndarray, start_step: int, fs: FlowSetti
     """Binned profiles over the snapshots after start_step, with block-averaged errors.
 
     phi: volume fraction (exact sphere-slab volumes); ux (mean velocity, Favre: sum v /
-    count); T = <|v - u(z)|^2>/3 about the bin's time-averaged mean velocity; the stress
+    count); T = <|v - u(z)|^2>/3 about the bin's time-averaged mean velocity, with u_x
+    linear inside the bin (slope dux_dz from the particles of the bin, so the mean shear
+    across a bin is not counted as temperature); the stress
     P_ab = [-sum s_ab + m sum (v_a - u_a)(v_b - u_b)] / V_bin (compression positive,
     contact part from compute stress/atom by particle centre, kinetic part about u);
     p = tr P/3, tau = -P_xz, pzz = P_zz, tau_over_p, tau_over_pzz.
@@ -575,7 +579,7 @@ def profiles(steps: np.ndarray, sums: np.ndarray, start_step: int, fs: FlowSetti
     out: dict[str, Any] = {"z": zc.round(6).tolist(), "snapshots": int(k),
                            "bin_width": float(np.diff(edges)[0])}
     names = ("phi", "ux", "uy", "uz", "T", "p", "tau", "pzz", "tau_over_p", "tau_over_pzz",
-             "p_contact", "tau_contact", "n_mean")
+             "p_contact", "tau_contact", "n_mean", "dux_dz")
     res = {q: {"mean": [], "sem": []} for q in names}
     F = {f: i for i, f in enumerate(BIN_FIELDS)}
     for b in range(len(zc)):
@@ -596,10 +600,20 @@ def profiles(steps: np.ndarray, sums: np.ndarray, start_step: int, fs: FlowSetti
                 key = "v" + a + c
                 return (x[:, F[key]] - ua * x[:, F["v" + c]] - uc * x[:, F["v" + a]]
                         + ua * uc * n)
-            kxx = fl("x", "x", u[0], u[0])
+            # u_x varies inside the bin: fluctuations are taken about the bin's linear
+            # mean profile u_x + g (z - zbar), g = cov(z, v_x)/var(z) over the window
+            N, Z = n.sum(), x[:, F["z"]].sum()
+            zbar = Z / N
+            varz = x[:, F["zz"]].sum() / N - zbar ** 2
+            g = ((x[:, F["zvx"]].sum() / N - zbar * u[0]) / varz) if varz > 1e-12 else 0.0
+            dz_v = lambda c, uc: (x[:, F["zv" + c]] - zbar * x[:, F["v" + c]]  # noqa: E731
+                                  - uc * x[:, F["z"]] + uc * zbar * n)
+            dz2 = x[:, F["zz"]] - 2.0 * zbar * x[:, F["z"]] + zbar ** 2 * n
+            kxx = fl("x", "x", u[0], u[0]) - 2.0 * g * dz_v("x", u[0]) + g * g * dz2
             kyy = fl("y", "y", u[1], u[1])
             kzz = fl("z", "z", u[2], u[2])
-            kxz = fl("x", "z", u[0], u[2])
+            kxz = fl("x", "z", u[0], u[2]) - g * dz_v("z", u[2])
+            vals["dux_dz"] = (float(g), 0.0)
             bb = ratio_blocking(kxx + kyy + kzz, 3.0 * n)
             vals["T"] = (bb.mean, bb.sem)
             m = su.mass
@@ -663,8 +677,9 @@ def _load_chunks(wd: Path, done: int, edges: np.ndarray) -> tuple[list[np.ndarra
         f = _files(wd, k)
         recs.append(read_flow_records(f["samples"]))
         with np.load(f["profile"]) as z:
-            if "edges" not in z or not np.array_equal(z["edges"], edges):
-                raise ValueError(f"{f['profile']}: bins differ from the current ones; "
+            if ("edges" not in z or not np.array_equal(z["edges"], edges)
+                    or z["sums"].shape[-1] != len(BIN_FIELDS)):
+                raise ValueError(f"{f['profile']}: bins or binned fields differ from the current ones; "
                                  f"delete {wd} to start this case over")
             steps.append(z["steps"])
             sums.append(z["sums"])
