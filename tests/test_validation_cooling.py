@@ -1,0 +1,142 @@
+"""Homogeneous cooling: the ODE against Haff's closed form, the records and `mkt validate`,
+a tiny DEM box against Garzó–Dufty, and the 0-D OpenFOAM run against the ODE."""
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mkt import model
+from mkt.validation import CASES, KEYS, Record, case_module, to_json
+from mkt.validation import cooling
+
+ROOT = Path(__file__).resolve().parents[1]
+MKT = [str(ROOT / ".venv" / "bin" / "mkt")]
+
+
+# ------------------------------------------------------------------ the ODE
+@pytest.mark.parametrize("name", cooling.MODELS)
+@pytest.mark.parametrize("phi,e,mu", [(0.05, 0.7, 0.0), (0.3, 0.9, 0.5), (0.5, 0.7, 0.1)])
+def test_ode_follows_haffs_law(name: str, phi: float, e: float, mu: float) -> None:
+    """solve_ivp with Γ from the model at every step = the closed form T^(-1/2) = T0^(-1/2) + s t."""
+    s = cooling.s_star(name, phi, e, mu) / 1e-3          # d = 1 mm: s in 1/m
+    T0 = 0.04
+    t_end = 3.0 * T0 ** -0.5 / s                          # T^(-1/2) grows by a factor 4
+    t = np.linspace(0.0, t_end, 21)
+    _, T = cooling.solve_ode(name, phi, e, mu, T0, t_end, d=1e-3, rho_s=2500.0, t_eval=t)
+    exact = cooling.haff_T(t, T0, s)
+    assert np.max(np.abs(T / exact - 1.0)) < 1e-8
+    # negative control: a rate 1 % off is seen
+    wrong = cooling.haff_T(t, T0, 1.01 * s)
+    assert np.max(np.abs(T / wrong - 1.0)) > 1e-2
+
+
+def test_rates_from_the_published_formulas() -> None:
+    """GD: s* = (12/√π) φ g0 (1 − e²)/3 (Eqs. 3, 6, CS g0); paper: K′δΓ/(3φ) with χ = 0."""
+    phi, e = 0.2, 0.9
+    g = (1 - phi / 2) / (1 - phi) ** 3
+    assert cooling.s_star("GD", phi, e, 0.0) == pytest.approx(
+        12 / math.sqrt(math.pi) * phi * g * (1 - e * e) / 3, rel=1e-13)
+    st = model.source_terms(phi, 1.0, 0.0, e, 0.5, 1.0, 1.0)
+    assert float(st.chi) == 0.0                           # γ̇ = 0: the dense-regime blend
+    assert cooling.s_star("paper", phi, e, 0.5) == pytest.approx(
+        float(st.Kprime * st.delta_Gamma) / (3 * phi), rel=1e-13)
+    with pytest.raises(ValueError, match="model = 'nope'.*paper, refit, stock, GD"):
+        cooling.s_star("nope", phi, e, 0.0)
+
+
+# ------------------------------------------------------------------ records and CLI
+def test_record_keys_and_relative_error() -> None:
+    r = Record.compare("cooling", "paper", "s_star", {"phi": 0.1}, 2.0, 0.1, 3.0)
+    assert r.rel_error == pytest.approx(0.5)
+    assert Record.compare("cooling", "GD", "s_star", {}, None, None, 1.0).rel_error is None
+    d = json.loads(to_json([r]))
+    assert list(d[0]) == list(KEYS)
+
+
+def test_unknown_and_missing_case_names(monkeypatch) -> None:
+    with pytest.raises(ValueError, match="'nope'.*chute, cooling, couette"):
+        case_module("nope")
+    monkeypatch.setitem(CASES, "fake", "mkt.validation._no_such_module")
+    with pytest.raises(RuntimeError, match="not implemented yet"):
+        case_module("fake")
+
+
+def test_cli_json_and_exit_codes(tmp_path: Path) -> None:
+    r = subprocess.run([*MKT, "validate", "report", "cooling", "--json", "--no-figures"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    recs = json.loads(r.stdout)
+    assert recs and all(list(x) == list(KEYS) for x in recs)
+    models = {x["model"] for x in recs if x["quantity"] == "s_star"}
+    assert models == set(cooling.MODELS)
+    r = subprocess.run([*MKT, "validate", "report", "nope"], capture_output=True, text=True,
+                       cwd=ROOT)
+    assert r.returncode == 2 and "nope" in r.stderr and "cooling" in r.stderr
+    r = subprocess.run([*MKT, "validate", "report"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 2 and "NAME" in r.stderr
+
+
+# ------------------------------------------------------------------ DEM
+@pytest.fixture(scope="module")
+def engine(tmp_path_factory) -> Path:
+    from mkt.dem import engine as eng
+    return eng.ensure_engine(tmp_path_factory.mktemp("engine-build"))
+
+
+def test_tiny_dem_box_follows_haff_with_the_gd_rate(engine: Path, tmp_path: Path,
+                                                    monkeypatch) -> None:
+    """N = 500, φ = 0.2, e = 0.8, frictionless, to T^(-1/2) x 2: s* within 10 % of GD (CS g0)
+    (one small box: noise ~3 %, pre-collisional velocity correlations a few % low), an
+    interrupted run resumes to the same trajectory, and e = 0.9's GD rate is refused."""
+    from mkt.dem.params import StatePoint
+    from mkt.validation import dem_cooling as dc
+
+    monkeypatch.setenv("MKT_LIGGGHTS", str(engine))
+    cs = dc.CoolingSettings(n_particles=500, growth_target=2.0, replicas=1,
+                            equilibration_collisions=5.0, samples_per_chunk=50,
+                            dumps_per_chunk=4)
+    cp = dc.CoolingPoint(StatePoint(0.2, 0.8, 0.0), 500)
+    stop = threading.Event()
+    with pytest.raises(dc.PointInterrupted):  # stopped after its first chunk
+        dc.run_point(cp, cs, 10007, tmp_path, stop=stop, log=lambda msg: stop.set())
+    assert json.loads((tmp_path / "rep0" / "progress.json").read_text())["chunks_done"] == 1
+    r = dc.run_point(cp, cs, 10007, tmp_path)
+    assert r["status"] == "done", r.get("error")
+    rep = r["replicas"][0]
+    assert rep["fit"]["max_rel_residual"] < 0.03 and rep["fit"]["growth_end"] > 1.6
+    gd = cooling.s_star("GD", 0.2, 0.8, 0.0)
+    assert abs(r["s_star"] / gd - 1.0) < 0.10
+    assert abs(r["s_star"] / cooling.s_star("GD", 0.2, 0.9, 0.0) - 1.0) > 0.3
+    # T_r stays at T0: no tangential force without friction
+    tr = np.array(rep["series"]["Tr_star"])
+    assert np.allclose(tr, 1.0, rtol=1e-9)
+
+
+def test_campaign_file_is_valid() -> None:
+    from mkt.validation import dem_cooling as dc
+    c = dc.load_campaign()
+    assert len(c.points) == 36 and len({p.state.key for p in c.points}) == 36
+    assert c.settings.kn_star == 1e6 and c.settings.dt_fraction == 0.05
+
+
+# ------------------------------------------------------------------ OpenFOAM 0-D
+@pytest.mark.openfoam
+def test_openfoam_0d_cooling_matches_the_ode() -> None:
+    """The RAS model's Θ equation in a 0-D cell = the Euler-implicit ODE with Γ from
+    mkt.model, to 1e-6 (measured ~1e-13), and the drag-only relaxation = its discrete map."""
+    from mkt.validation import foam_cooling as fc
+    r = fc.check_run("paper", 0.7, 0.5, 2e-5, 20, writes=2)
+    assert max(r["max_rel_dev"]) < 1e-6 and r["cell_spread"] < 1e-10
+    assert max(r["drag_over_dissipation"]) < 1e-8
+    assert r["Theta_openfoam"][-1][0] < 0.99 * fc.THETA0     # it did cool
+    d = fc.check_run("paper", 1.0, 0.0, 1e-3, 10, mu_gas=fc.MU_GAS_DRAG, writes=1)
+    assert max(d["max_rel_dev"]) < 1e-6
+    assert max(d["max_rel_dev_closed_form"]) < 0.01          # first order in dt, 1e-3 s
