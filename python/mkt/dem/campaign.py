@@ -36,15 +36,14 @@ import sys
 import threading
 import tomllib
 import zlib
-from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
 from .inputs import REPO_ROOT
 from .params import RunSettings, StatePoint, is_prime, next_prime
-from .runner import PointInterrupted, reanalyse_point, run_point
-from .store import RESULT_SCHEMA, atomic_write_json, atomic_write_text, load_results, read_json
+from .runner import PointInterrupted, reanalyse_point
+from .store import atomic_write_json, atomic_write_text, load_results, read_json
 
 DEM_DIR = REPO_ROOT / "dem_calibration"
 CAMPAIGN_DIR = DEM_DIR / "campaigns"
@@ -327,13 +326,23 @@ def pending_points(c: Campaign, retry_failed: bool = False, extend: bool = False
 
 def run_campaign(c: Campaign, *, workers: int | None = None, retry_failed: bool = False,
                  extend: bool = False, progress: bool = True,
-                 stop: threading.Event | None = None) -> RunReport:
+                 stop: threading.Event | None = None, executor: Any = "local",
+                 scheduler: Any = None,
+                 connect_timeout: float | None = None) -> RunReport:
     """Run every pending point of campaign c (see module doc); resumable at any time.
+
+    executor: "local" (``workers`` threads here), "dask" (one task per point on the Dask
+    cluster at ``scheduler``: an address, a scheduler file or a distributed.Client; the
+    workdir must be shared, see mkt.dem.executor), or an executor object.  Either way
+    each result is returned by its task and written here, atomically, exactly once.
 
     SIGINT/SIGTERM (when called from the main thread) stop the engines, keep the
     completed chunks and return with interrupted=True; points in progress stay pending.
     """
     from tqdm import tqdm
+
+    from .executor import DEFAULT_CONNECT_TIMEOUT, TaskLost, failed_record, make_executor
+    from .params import ContactParameters
 
     workers = workers or c.workers
     stop = stop or threading.Event()
@@ -349,11 +358,9 @@ def run_campaign(c: Campaign, *, workers: int | None = None, retry_failed: bool 
         if not todo:
             write_summary(c)
             return report
-        summary_lock = threading.Lock()
-        bar = tqdm(total=len(todo), desc=f"dem {c.name}", unit="pt", disable=not progress,
-                   dynamic_ncols=True, file=sys.stderr)
         running: dict[str, str] = {}
         running_lock = threading.Lock()
+        bar = None
 
         def on_progress(key: str, strain: float, budget: float, msg: str) -> None:
             with running_lock:
@@ -365,60 +372,73 @@ def run_campaign(c: Campaign, *, workers: int | None = None, retry_failed: bool 
                 print(f"{_stamp()} {key}: strain {strain:.1f}/{budget:.0f} {msg}",
                       file=sys.stderr, flush=True)
 
-        def work(sp: StatePoint) -> dict[str, Any]:
-            try:
-                res = run_point(sp, c.settings, c.seed_for(sp), c.point_workdir(sp),
-                                campaign=c.name, stop=stop, progress=on_progress)
-            except PointInterrupted:
-                raise
-            except Exception as exc:  # a bug or bad work directory: record, go on
-                import traceback
-                res = {"schema": RESULT_SCHEMA, "status": "failed", "campaign": c.name,
-                       "key": sp.key, "state": {"phi": sp.phi, "e": sp.e, "mu": sp.mu},
-                       "error": f"{type(exc).__name__}: {exc}",
-                       "log_tail": traceback.format_exc(limit=8),
-                       "metadata": {"seed": c.seed_for(sp), "N": c.settings.n_particles,
-                                    "kn_star": c.settings.kn_star}}
-            atomic_write_json(c.result_path(sp), res)
-            with summary_lock:
-                write_summary(c)
-            with running_lock:
-                running.pop(sp.key, None)
-            return res
+        ex = make_executor(executor, workers=workers, stop=stop, progress=on_progress,
+                           scheduler=scheduler,
+                           connect_timeout=(DEFAULT_CONNECT_TIMEOUT if connect_timeout is None
+                                            else connect_timeout))
+        seen_chunks: dict[str, int] = {}
+
+        def poll_progress(keys: list[StatePoint]) -> None:
+            """Remote tasks: progress from the progress.json files in the shared workdir."""
+            for sp in keys:
+                try:
+                    n = read_json(c.point_workdir(sp) / "progress.json")["chunks_done"]
+                except Exception:
+                    continue
+                if seen_chunks.get(sp.key) != n:
+                    seen_chunks[sp.key] = n
+                    per = ContactParameters.derive(sp, c.settings).strain_per_chunk
+                    on_progress(sp.key, n * per, c.settings.max_strain, f"({ex.name})")
 
         old = _install_signal_handlers(stop)
         try:
-            with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dem") as ex:
-                futs: dict[Future, StatePoint] = {}
-                queue = list(todo)
-                while queue or futs:
-                    while queue and len(futs) < workers and not stop.is_set():
-                        sp = queue.pop(0)
-                        futs[ex.submit(work, sp)] = sp
-                    if not futs:
-                        break
-                    done, _ = wait(list(futs), timeout=0.5, return_when=FIRST_COMPLETED)
-                    for f in done:
-                        sp = futs.pop(f)
-                        try:
-                            res = f.result()
-                        except PointInterrupted:
-                            report.interrupted = True
-                            continue
-                        if res["status"] == "done":
-                            report.done += 1
-                        else:
-                            report.failed += 1
-                            report.failures.append(f"{sp.key}: {res.get('error')}")
-                        bar.update(1)
-                        if not progress:
-                            print(f"{_stamp()} {sp.key}: {_one_line(res)}", file=sys.stderr,
-                                  flush=True)
-                    if stop.is_set():
+            ex.check_shared(c.workdir)
+            bar = tqdm(total=len(todo), desc=f"dem {c.name}", unit="pt",
+                       disable=not progress, dynamic_ncols=True, file=sys.stderr)
+            futs: dict[Any, StatePoint] = {}
+            queue = list(todo)
+            while queue or futs:
+                while queue and len(futs) < ex.slots and not stop.is_set():
+                    sp = queue.pop(0)
+                    futs[ex.submit(sp, c.settings, c.seed_for(sp), c.point_workdir(sp),
+                                   c.name)] = sp
+                if not futs:
+                    break
+                done = ex.wait(list(futs), 0.5)
+                for f in done:
+                    sp = futs.pop(f)
+                    try:
+                        res = ex.result(f)
+                    except PointInterrupted:
                         report.interrupted = True
+                        continue
+                    except TaskLost as exc:
+                        res = failed_record(sp, c.settings, c.seed_for(sp), c.name, exc)
+                    # the one writer of results: atomic, once per point
+                    atomic_write_json(c.result_path(sp), res)
+                    write_summary(c)
+                    with running_lock:
+                        running.pop(sp.key, None)
+                    if res["status"] == "done":
+                        report.done += 1
+                    else:
+                        report.failed += 1
+                        report.failures.append(f"{sp.key}: {res.get('error')}")
+                    bar.update(1)
+                    if not progress:
+                        print(f"{_stamp()} {sp.key}: {_one_line(res)}", file=sys.stderr,
+                              flush=True)
+                if not ex.reports_progress:
+                    poll_progress(list(futs.values()))
+                if stop.is_set():
+                    report.interrupted = True
+                    if ex.interrupt(list(futs)):  # remote tasks: cancelled, not awaited
+                        futs.clear()
         finally:
             _restore_signal_handlers(old)
-            bar.close()
+            if bar is not None:
+                bar.close()
+            ex.close()
     return report
 
 

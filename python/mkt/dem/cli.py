@@ -34,11 +34,25 @@ def _cmd_run(args: argparse.Namespace) -> int:
     c = load_campaign(args.campaign)
     if args.workers is not None and not 1 <= args.workers <= 64:
         raise ValueError(f"--workers = {args.workers} is invalid: valid range is 1 <= workers <= 64")
+    if args.ranks is not None:
+        if not 1 <= args.ranks <= 256:
+            raise ValueError(f"--ranks = {args.ranks} is invalid: valid range is "
+                             f"1 <= ranks <= 256 (MPI ranks per LIGGGHTS run)")
+        import dataclasses
+        c.settings = dataclasses.replace(c.settings, ranks=args.ranks)
+    if args.executor == "local" and c.settings.ranks > 1:
+        import shutil
+
+        from mkt.errors import ToolMissing
+        if shutil.which("mpirun") is None:
+            raise ToolMissing(f"ranks = {c.settings.ranks} needs mpirun (install openmpi-bin)")
     if args.nice:
         os.nice(args.nice)
     try:
         rep = run_campaign(c, workers=args.workers, retry_failed=args.retry_failed,
-                           extend=args.extend, progress=not args.no_progress)
+                           extend=args.extend, progress=not args.no_progress,
+                           executor=args.executor, scheduler=args.scheduler,
+                           connect_timeout=args.connect_timeout)
     except CampaignLocked as exc:
         raise Locked(str(exc)) from exc
     print(f"campaign {c.name}: {rep.done} finished, {rep.failed} failed, "
@@ -232,6 +246,17 @@ def add_subparser(subparsers) -> None:
                         "reaching the target, if the campaign's max_strain was raised")
     q.add_argument("--no-progress", action="store_true", help="no progress bar")
     q.add_argument("--nice", type=int, default=0, help="lower the priority by this (os.nice)")
+    q.add_argument("--ranks", type=int, default=None,
+                   help="MPI ranks per LIGGGHTS run (mpirun -np; default: the campaign's "
+                        "ranks, 1)")
+    q.add_argument("--executor", choices=("local", "dask"), default="local",
+                   help="local: --workers points at once on this machine (default); dask: "
+                        "one task per point on the Dask cluster at --scheduler (the "
+                        "campaign's workdir must be shared with the workers; docs/dem.md)")
+    q.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="Dask scheduler address (tcp://host:8786) or scheduler JSON file")
+    q.add_argument("--connect-timeout", type=float, default=10.0, metavar="SECONDS",
+                   help="give up reaching the Dask scheduler after this (default 10 s)")
     q.set_defaults(func=_cmd_run)
 
     q = sub.add_parser("status", help="what is done, failed, pending",

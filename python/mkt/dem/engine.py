@@ -60,6 +60,9 @@ def mpi_env(base: dict[str, str] | None = None) -> dict[str, str]:
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     # never let OpenMPI bind ranks to cores: other work shares this machine
     env.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
+    # a rank waiting for its neighbour yields the core instead of spinning: on a shared
+    # (oversubscribed) machine spinning made 2 ranks 2-4x slower than 1 (measured here)
+    env.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
     return env
 
 
@@ -91,10 +94,19 @@ def _is_engine_process(pid: int) -> bool:
 
 
 def kill_stale(pidfile: Path) -> bool:
-    """Stop an engine process group recorded in pidfile if it still runs. True if killed."""
+    """Stop an engine process group recorded in pidfile if it still runs. True if killed.
+
+    The pid file names the host ("pid host"): a work directory on a shared file system
+    may hold the pid file of an engine of another host (a lost Dask worker), whose pid
+    means nothing here; it is only removed.
+    """
     try:
-        pgid = int(pidfile.read_text().split()[0])
+        fields = pidfile.read_text().split()
+        pgid = int(fields[0])
     except (OSError, ValueError, IndexError):
+        return False
+    if len(fields) > 1 and fields[1] != os.uname().nodename:
+        pidfile.unlink(missing_ok=True)
         return False
     killed = False
     if _is_engine_process(pgid):
@@ -135,7 +147,7 @@ def run_engine(script: Path, workdir: Path, *, ranks: int = 1, engine: Path | No
         proc = subprocess.Popen(cmd, cwd=workdir, stdout=out, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, env=mpi_env(),
                                 start_new_session=True, preexec_fn=_child_setup)
-        pidfile.write_text(f"{proc.pid}\n")
+        pidfile.write_text(f"{proc.pid} {os.uname().nodename}\n")
         try:
             while True:
                 try:
