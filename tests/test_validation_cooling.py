@@ -48,7 +48,7 @@ def test_rates_from_the_published_formulas() -> None:
     assert float(st.chi) == 0.0                           # γ̇ = 0: the dense-regime blend
     assert cooling.s_star("paper", phi, e, 0.5) == pytest.approx(
         float(st.Kprime * st.delta_Gamma) / (3 * phi), rel=1e-13)
-    with pytest.raises(ValueError, match="model = 'nope'.*paper, refit, stock, GD"):
+    with pytest.raises(ValueError, match="model = .nope..*paper, refit, stock, GD, GD_eeff"):
         cooling.s_star("nope", phi, e, 0.0)
 
 

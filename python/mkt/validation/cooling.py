@@ -21,7 +21,11 @@ solution is Haff's law
              real e (friction ignored) and the SinclairJackson g0 (alphaMax 0.62);
 * ``GD``     Garzó–Dufty, Eq. (3): K of Eq. (6) with the Carnahan–Starling g0 and the real
              e (the engine-sanity reference for frictionless DEM; equal to stock with
-             radialModel CarnahanStarling).
+             radialModel CarnahanStarling);
+* ``GD_eeff`` Garzó–Dufty with the effective restitution eeff = e − f(μ) of Eq. (22)
+             (paper's fA, fB) and the CS g0: K′/(3φ) with δΓ = 1 — the limit an unsheared,
+             dilute gas should approach if eeff captures friction (not a model of the
+             paper; a reference for corrections of Table I at γ̇ = 0).
 
 :func:`solve_ode` integrates the ODE numerically with Γ from the model (a check on the
 closed form, tests/test_validation_cooling.py).
@@ -42,7 +46,7 @@ from ..params import load as load_params
 from .records import Record
 
 CASE = "cooling"
-MODELS = ("paper", "refit", "stock", "GD")
+MODELS = ("paper", "refit", "stock", "GD", "GD_eeff")
 REFIT_FILE = REPO_ROOT / "dem_calibration" / "fit" / "params.json"
 DATA_DIR = REPO_ROOT / "dem_calibration" / "data" / "validation" / "cooling"
 FIGURE_DIR = REPO_ROOT / "docs" / "figures" / "validation"
@@ -66,6 +70,8 @@ def Gamma(name: str, phi: float, T: float, e: float, mu: float, d: float = 1.0,
         return float(st.Gamma)
     if name == "GD":
         return float(rho_s / d * model.K(phi, e, model.g_CS(phi)) * T ** 1.5)
+    if name == "GD_eeff":
+        return float(rho_s / d * model.K_prime(phi, e, mu, model.g_CS(phi)) * T ** 1.5)
     if name == "stock":
         g = stock.g0_SinclairJackson(phi, STOCK_ALPHA_MAX)
         return float(rho_s / d * model.K(phi, e, g) * T ** 1.5)
@@ -134,7 +140,7 @@ def haff_gd_check(recs: list[Record], phi_max: float = 0.3, tol: float = 0.05
 
 
 # ---------------------------------------------------------------------------- figures
-_COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0"}
+_COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0", "GD_eeff": "C4"}
 
 
 def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
