@@ -1,0 +1,307 @@
+"""Inclined chute: DEM against the 1-D model (flow state, φ, ū, Froude number, T, h_stop).
+
+DEM (``dem_calibration/data/validation/chute/*.json``, written by ``mkt.dem.flows``,
+schema mkt.dem.flow/1): a rough base of fixed particles, periodic along and across the
+slope, layer of h_count d at angle θ; units d = ρs = g = 1. A file is used when it has
+``"kind": "chute"`` and ``"status": "done"``: its ``state`` (steady, stopped,
+accelerating, decelerating), ``global.u`` (mean velocity), ``derived`` (froude =
+u_mean/√(g cosθ h_count), thickness) and ``profiles`` (phi, ux, T).
+
+Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock): the steady, fully
+developed layer with zero Θ flux at the base and at the free surface, which the BVP
+solves in closed form (:func:`bvp.chute_local`): every layer is in steady homogeneous
+shear at the one φθ with η_ss(φθ) = tanθ and the Bagnold profile
+u(z) = (2/3)A(h^{3/2} − (h − z)^{3/2}). So the model's flow rule is Fr ∝ h (no
+h_stop(θ) curve): it flows at every depth for θ_stop < θ < θ_max and nowhere else,
+θ_stop = atan(min η_ss) (= atan ηs(μ) for the modified model, φ → φc) and θ_max =
+atan(max η_ss) (faster: no steady state, it accelerates).  A hot or cold base
+(:func:`bvp.chute` with ``Theta_base``) is the BVP's non-local version; it needs a
+normal load at the surface (p_top > 0) because Θ → 0 at a free surface.
+
+Quantities: ``flows`` (1 steady flow, 0 no steady flow: DEM 1 for state steady),
+``phi_core`` (middle half of the layer), ``u_mean`` (√(gd)), ``froude``, ``T_core``
+(g d), ``theta_stop`` (degrees, against the DEM bracket of the stopping angle at each
+depth where one exists).
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..fileio import save_figure
+from . import bvp
+from .records import Record
+
+CASE = "chute"
+REPO = bvp.REPO
+DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "chute"
+FIGURE_DIR = REPO / "docs" / "figures" / "validation"
+MODELS = ("paper", "refit", "stock")
+MODEL_PAIRS = ((0.9, 0.5),)
+"""(e, μ) drawn without DEM data (the inclinedChute tutorial's particles)."""
+
+
+def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
+    """Finished DEM chute results (status done) in ``data_dir``."""
+    out = []
+    for f in sorted(Path(data_dir).glob("*.json")) if Path(data_dir).is_dir() else []:
+        try:
+            d = json.loads(f.read_text())
+        except (OSError, json.JSONDecodeError):
+            continue
+        if isinstance(d, dict) and d.get("kind") == "chute" and d.get("status") == "done":
+            d["_file"] = str(f)
+            out.append(d)
+    return out
+
+
+def _state(res: dict[str, Any]) -> dict[str, float]:
+    c = res["case"]
+    return {"theta": float(c["theta"]), "h": float(c["h"]), "e": float(c["e"]),
+            "mu": float(c["mu"])}
+
+
+def _arr(prof: dict, q: str) -> tuple[np.ndarray, np.ndarray]:
+    m = np.array([np.nan if v is None else v for v in prof[q]["mean"]], dtype=float)
+    s = np.array([np.nan if v is None else v for v in prof[q]["sem"]], dtype=float)
+    return m, s
+
+
+def dem_values(res: dict[str, Any]) -> dict[str, tuple[float, float | None]]:
+    """DEM quantities: flows, u_mean, froude, and core φ, T (middle half of the layer
+    above the base plane z = 1 d, layer depth = the file's thickness or h_count)."""
+    out: dict[str, tuple[float, float | None]] = {}
+    out["flows"] = (1.0 if res.get("state") == "steady" else 0.0, None)
+    u = (res.get("global") or {}).get("u")
+    if u:
+        out["u_mean"] = (float(u["mean"]), float(u.get("sem") or 0.0))
+    der = res.get("derived") or {}
+    if der.get("froude") is not None:
+        out["froude"] = (float(der["froude"]), float(der.get("froude_sem") or 0.0))
+    prof = res.get("profiles")
+    if prof:
+        h = float(der.get("thickness") or res["case"]["h"])
+        z = np.array(prof["z"], dtype=float) - 1.0
+        sel = (z >= 0.25 * h) & (z <= 0.75 * h)
+        for q, name in (("phi", "phi_core"), ("T", "T_core")):
+            if q in prof:
+                m, s = _arr(prof, q)
+                ok = sel & np.isfinite(m)
+                if ok.sum():
+                    out[name] = (float(np.mean(m[ok])),
+                                 float(np.sqrt(np.nansum(s[ok] ** 2)) / ok.sum()))
+    return out
+
+
+def theta_range(variant: str, e: float, mu: float) -> tuple[float, float]:
+    """(θ_stop, θ_max) in degrees: the model's steady uniform flows lie in between."""
+    m = bvp.material(variant, e, mu, d=1.0, rho_s=1.0)
+    top = m.phic - 0.5 * m.params.deltaPhiReg if variant != "stock" else 0.6399
+    grid = np.linspace(0.02, top, 4000)
+    et = bvp._eta_ss(m, grid)
+    return bvp.theta_stop(m), math.degrees(math.atan(float(np.max(et))))
+
+
+def predict(variant: str, state: dict[str, float]) -> bvp.Profile | None:
+    """The closed-form steady layer (DEM units), or None where the model has none."""
+    m = bvp.material(variant, state["e"], state["mu"], d=1.0, rho_s=1.0)
+    try:
+        return bvp.chute_local(m, state["h"], state["theta"], g=1.0)
+    except bvp.NoSolution:
+        return None
+
+
+def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> list[Record]:
+    recs: list[Record] = []
+    for res in results:
+        st = _state(res)
+        dem = dem_values(res)
+        for v in models:
+            pr = predict(v, st)
+            pred: dict[str, float | None] = {"flows": 0.0 if pr is None else 1.0}
+            if pr is not None:
+                th = math.radians(st["theta"])
+                pred.update({"phi_core": pr.core(pr.phi), "u_mean": pr.mean_u,
+                             "froude": pr.mean_u / math.sqrt(math.cos(th) * st["h"]),
+                             "T_core": pr.core(pr.Theta)})
+            for q, val in pred.items():
+                d, se = dem.get(q, (None, None))
+                if q == "flows":
+                    recs.append(Record(CASE, v, q, st, d, None, val,
+                                       None if d is None else val - d))
+                else:
+                    recs.append(Record.compare(CASE, v, q, st, d, se, val))
+    # the stopping angle: DEM brackets (largest stopped theta < smallest flowing theta at one h)
+    for (e, mu, h), br in _theta_brackets(results).items():
+        lo, hi = br
+        if lo is None or hi is None:
+            continue
+        for v in models:
+            ts, _ = theta_range(v, e, mu)
+            recs.append(Record.compare(CASE, v, "theta_stop", {"h": h, "e": e, "mu": mu},
+                                       0.5 * (lo + hi), 0.5 * (hi - lo), ts))
+    return recs
+
+
+def _theta_brackets(results) -> dict[tuple, list]:
+    out: dict[tuple, list] = {}
+    for r in results:
+        st = _state(r)
+        key = (st["e"], st["mu"], st["h"])
+        b = out.setdefault(key, [None, None])
+        if r.get("state") == "stopped":
+            b[0] = st["theta"] if b[0] is None else max(b[0], st["theta"])
+        elif r.get("state") in ("steady", "accelerating"):
+            b[1] = st["theta"] if b[1] is None else min(b[1], st["theta"])
+    return out
+
+
+# ---------------------------------------------------------------------------- figures
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Path) -> Path:
+    plt = _plt()
+    fig, ax = plt.subplots(1, 3, figsize=(11, 3.6), sharey=True)
+    if res is not None and res.get("profiles"):
+        prof = res["profiles"]
+        z = np.array(prof["z"], dtype=float) - 1.0
+        for a, q in zip(ax, ("phi", "ux", "T")):
+            m, s = _arr(prof, q)
+            a.errorbar(m, z, xerr=s, fmt="o", ms=3, color="k", label=f"DEM ({res.get('state')})")
+    for v, c in zip(MODELS, ("C0", "C1", "C2")):
+        pr = predict(v, state)
+        if pr is None:
+            ax[0].plot([], [], color=c, label=f"model {v}: no steady flow")
+            continue
+        for a, y in zip(ax, (pr.phi, pr.u, pr.Theta)):
+            a.plot(y, pr.z, "-", color=c, label=f"model {v}")
+    ax[0].set_xlabel("φ")
+    ax[1].set_xlabel("u_x / √(g d)")
+    ax[2].set_xlabel("T / (g d)")
+    ax[0].set_ylabel("z / d above the base")
+    ax[0].legend(fontsize=7)
+    t = (f"chute θ = {state['theta']:g}°, h = {state['h']:g} d, e = {state['e']:g}, "
+         f"μ = {state['mu']:g}: model zero Θ flux at base and surface")
+    fig.suptitle(t + ("" if res is not None else " — no DEM data"), fontsize=9)
+    out = save_figure(fig, path)
+    plt.close(fig)
+    return out
+
+
+def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
+    """Fr = ū/√(g cosθ h) against h: DEM points per θ and the model's (Fr ∝ h) lines."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    sel = [r for r in results if _state(r)["e"] == e and _state(r)["mu"] == mu]
+    thetas = sorted({_state(r)["theta"] for r in sel}) or [22.0, 24.0, 26.0]
+    hs = np.linspace(5, 45, 30)
+    for k, th in enumerate(thetas):
+        col = f"C{k % 10}"
+        pts = [(_state(r)["h"], dem_values(r).get("froude")) for r in sel
+               if _state(r)["theta"] == th and r.get("state") == "steady"]
+        pts = [(h, f) for h, f in pts if f is not None]
+        if pts:
+            ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts],
+                        yerr=[p[1][1] or 0 for p in pts], fmt="o", color=col, label=f"DEM {th:g}°")
+        for v, ls in (("paper", "-"), ("refit", "--"), ("stock", ":")):
+            fr = []
+            for h in hs:
+                pr = predict(v, {"theta": th, "h": h, "e": e, "mu": mu})
+                fr.append(np.nan if pr is None else
+                          pr.mean_u / math.sqrt(math.cos(math.radians(th)) * h))
+            if np.any(np.isfinite(fr)):
+                ax.plot(hs, fr, ls, color=col, lw=1, label=f"{v} {th:g}°" if k == 0 or ls == "-" else None)
+    ax.set_xlabel("h / d")
+    ax.set_ylabel("Fr = ū / √(g h cos θ)")
+    ax.set_yscale("log")
+    ax.legend(fontsize=6, ncol=2)
+    ax.set_title(f"flow rule, e = {e:g}, μ = {mu:g}" + ("" if sel else " — no DEM data"),
+                 fontsize=9)
+    out = save_figure(fig, path)
+    plt.close(fig)
+    return out
+
+
+def plot_h_stop(results, e: float, mu: float, path: Path) -> Path:
+    """h_stop(θ): DEM brackets (stopped / flowing runs) and the models' θ_stop (vertical:
+    the local model flows at every depth above θ_stop)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5, 4))
+    sel = [r for r in results if _state(r)["e"] == e and _state(r)["mu"] == mu]
+    for r in sel:
+        s = _state(r)
+        st = r.get("state")
+        mk, col = (("x", "k") if st == "stopped" else ("o", "C3") if st == "steady" else ("^", "C4"))
+        ax.plot(s["theta"], s["h"], mk, color=col)
+    ax.plot([], [], "x", color="k", label="DEM stopped")
+    ax.plot([], [], "o", color="C3", label="DEM steady")
+    ax.plot([], [], "^", color="C4", label="DEM accelerating / other")
+    for v, c in zip(MODELS, ("C0", "C1", "C2")):
+        ts, tm = theta_range(v, e, mu)
+        ax.axvline(ts, color=c, ls="-", label=f"{v}: θ_stop = {ts:.1f}°")
+        ax.axvline(tm, color=c, ls=":", label=f"{v}: θ_max = {tm:.1f}°")
+    ax.set_xlabel("θ (degrees)")
+    ax.set_ylabel("h / d")
+    ax.set_xlim(10, 35)
+    ax.legend(fontsize=6)
+    ax.set_title(f"h_stop(θ), e = {e:g}, μ = {mu:g}" + ("" if sel else " — no DEM data"),
+                 fontsize=9)
+    out = save_figure(fig, path)
+    plt.close(fig)
+    return out
+
+
+# ---------------------------------------------------------------------------- entry points
+def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> list[Record]:
+    res = load_dem(data_dir)
+    recs = records(res)
+    if figures is not None:
+        figures = Path(figures)
+        pairs = sorted({(_state(r)["e"], _state(r)["mu"]) for r in res}) or list(MODEL_PAIRS)
+        for e, mu in pairs:
+            plot_flow_rule(res, e, mu, figures / f"chute_flow_rule_e{e:g}_mu{mu:g}.png")
+            plot_h_stop(res, e, mu, figures / f"chute_h_stop_e{e:g}_mu{mu:g}.png")
+        steady = [r for r in res if r.get("profiles")]
+        if steady:
+            for r in steady:
+                s = _state(r)
+                plot_profiles(r, s, figures / f"chute_theta{s['theta']:g}_h{s['h']:g}"
+                                              f"_e{s['e']:g}_mu{s['mu']:g}.png")
+        else:
+            s = {"theta": 25.0, "h": 20.0, "e": 0.9, "mu": 0.5}
+            plot_profiles(None, s, figures / "chute_theta25_h20_e0.9_mu0.5.png")
+    return recs
+
+
+def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR) -> list[Record]:
+    """The model side needs no runs (closed form); the DEM chute campaign is run by
+    ``mkt dem`` and committed: this is :func:`report`."""
+    return report(figures=figures)
+
+
+def summary(recs: list[Record]) -> str:
+    lines = []
+    if not any(r.dem is not None for r in recs):
+        lines.append("chute: no DEM data (dem_calibration/data/validation/chute has no "
+                     "finished result): model curves only")
+    pairs = sorted({(r.state["e"], r.state["mu"]) for r in recs}) or list(MODEL_PAIRS)
+    for e, mu in pairs:
+        for v in MODELS:
+            ts, tm = theta_range(v, e, mu)
+            lines.append(f"chute {v:6s} e={e:g} mu={mu:g}: steady uniform flow for "
+                         f"{ts:.2f} deg < theta < {tm:.2f} deg at every depth (no h_stop(theta))")
+    for v in MODELS:
+        fl = [r for r in recs if r.model == v and r.quantity == "flows" and r.dem is not None]
+        if fl:
+            agree = sum(1 for r in fl if r.prediction == r.dem)
+            lines.append(f"chute {v:6s}: flow state agrees with DEM in {agree}/{len(fl)} runs")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,358 @@
+"""Bounded plane shear (Couette): DEM against the 1-D model, and the OpenFOAM check.
+
+DEM (``dem_calibration/data/validation/couette/*.json``, written by the DEM engineer's
+``mkt.dem.flows``): two bumpy walls at ±U, gap H (between the rough layers' centre
+planes, in d), mean solids fraction φ̄, no gravity; units d = ρs = 1, γ̄ = 2U/H = 1,
+so T is in (γ̄d)² and stresses in ρs(γ̄d)². A result file is used when it has
+``"kind": "couette"`` and ``"status": "done"``; its ``profiles`` (z, phi, ux, T, p,
+tau, each ``{"mean": [...], "sem": [...]}``) give the core values (middle half of
+the gap).
+
+Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock), two ways:
+
+* ``<variant>``: the BVP of the gap with the OpenFOAM cases' walls (no slip,
+  zero Θ flux). It is homogeneous simple shear at φ̄, γ̇ = γ̄ — so everything the
+  DEM shows across the gap (wall slip, layering, the Θ boundary layers) is what
+  these walls leave out;
+* ``<variant>-local``: the model's steady shear at the DEM core's own φ and shear
+  rate (what the closure predicts when the walls are taken out of the comparison).
+
+Quantities: ``phi_core``, ``gamma_dot_core`` (/γ̄), ``T_core`` ((γ̄d)²), ``p_core``,
+``tau_core`` (ρs(γ̄d)²), ``tau_over_p_core``.
+
+The OpenFOAM verification (:func:`verify_foam`) runs the 1-D case
+``python/mkt/validation/cases/couette1D`` (:mod:`mkt.validation.foam1d`) on several
+meshes against the BVP with identical walls (Θ fixed at the walls) and closures and
+commits the convergence table to ``cases/couette1D/convergence.json``.
+"""
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import model
+from ..fileio import atomic_write_text, save_figure
+from . import bvp
+from .records import Record
+
+CASE = "couette"
+REPO = bvp.REPO
+DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "couette"
+FIGURE_DIR = REPO / "docs" / "figures" / "validation"
+CONVERGENCE = Path(__file__).resolve().parent / "cases" / "couette1D" / "convergence.json"
+MODELS = ("paper", "refit", "stock")
+MODEL_CURVES = ((0.9, 0.5, 20.0, 0.3), (0.9, 0.5, 20.0, 0.5))
+"""(e, μ, H, φ̄) drawn without DEM data (the DEM campaign's states)."""
+
+
+# ---------------------------------------------------------------------------- DEM
+def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
+    """Finished DEM Couette results (status done) in ``data_dir``, sorted by key."""
+    out = []
+    for f in sorted(Path(data_dir).glob("*.json")) if Path(data_dir).is_dir() else []:
+        try:
+            d = json.loads(f.read_text())
+        except (OSError, json.JSONDecodeError):
+            continue
+        if isinstance(d, dict) and d.get("kind") == "couette" and d.get("status") == "done":
+            d["_file"] = str(f)
+            out.append(d)
+    return out
+
+
+def _arr(prof: dict, q: str) -> tuple[np.ndarray, np.ndarray]:
+    m = np.array([np.nan if v is None else v for v in prof[q]["mean"]], dtype=float)
+    s = np.array([np.nan if v is None else v for v in prof[q]["sem"]], dtype=float)
+    return m, s
+
+
+def dem_core(res: dict[str, Any], frac: float = 0.5) -> dict[str, tuple[float, float]]:
+    """(mean, standard error) of the DEM quantities over the middle ``frac`` of the gap;
+    the core shear rate from a least-squares line through u_x there."""
+    prof = res["profiles"]
+    z = np.array(prof["z"], dtype=float)
+    H = float(res["case"]["H"])
+    zmid = 0.5 * (np.nanmin(z) + np.nanmax(z))     # the bins span the gap symmetrically
+    sel = np.abs(z - zmid) <= 0.5 * frac * H
+    out: dict[str, tuple[float, float]] = {}
+    for q, name in (("phi", "phi_core"), ("T", "T_core"), ("p", "p_core"), ("tau", "tau_core"),
+                    ("tau_over_p", "tau_over_p_core")):
+        if q not in prof:
+            continue
+        m, s = _arr(prof, q)
+        ok = sel & np.isfinite(m)
+        if ok.sum():
+            out[name] = (float(np.mean(m[ok])),
+                         float(np.sqrt(np.nansum(s[ok] ** 2)) / ok.sum()))
+    if "ux" in prof:
+        m, s = _arr(prof, "ux")
+        ok = sel & np.isfinite(m)
+        if ok.sum() >= 3:
+            A = np.vstack([z[ok] - zmid, np.ones(ok.sum())]).T
+            coef, *_ = np.linalg.lstsq(A, m[ok], rcond=None)
+            w = np.where(np.isfinite(s[ok]) & (s[ok] > 0), s[ok], np.nanmax(s[ok]) if
+                         np.any(np.isfinite(s[ok])) else 0.0)
+            se = float(np.sqrt(np.sum(((z[ok] - zmid) * w) ** 2)) / np.sum((z[ok] - zmid) ** 2))
+            out["gamma_dot_core"] = (float(coef[0]), se)
+    return out
+
+
+# ---------------------------------------------------------------------------- model
+def _state(res_or_tuple) -> dict[str, float]:
+    if isinstance(res_or_tuple, dict):
+        c = res_or_tuple["case"]
+        return {"H": float(c["H"]), "phi": float(c["phi"]), "e": float(c["e"]),
+                "mu": float(c["mu"])}
+    e, mu, H, phi = res_or_tuple
+    return {"H": H, "phi": phi, "e": e, "mu": mu}
+
+
+def predict(variant: str, state: dict[str, float]) -> bvp.Profile:
+    """The BVP of the gap in DEM units (d = ρs = 1, U = H/2): no slip, zero Θ flux."""
+    m = bvp.material(variant, state["e"], state["mu"], d=1.0, rho_s=1.0)
+    return bvp.couette(m, state["H"], state["H"] / 2.0, state["phi"], tol=1e-8)
+
+
+def predict_local(variant: str, state: dict[str, float], phi: float,
+                  gamma_dot: float) -> dict[str, float]:
+    """Steady homogeneous shear of the model at (φ, γ̇) (DEM units)."""
+    m = bvp.material(variant, state["e"], state["mu"], d=1.0, rho_s=1.0)
+    h = bvp.couette_homogeneous(m, 1.0, 0.5 * gamma_dot, phi)
+    return {"T_core": float(h.Theta[0]), "p_core": float(h.p[0]), "tau_core": float(h.tau[0]),
+            "tau_over_p_core": float(h.tau[0] / h.p[0])}
+
+
+def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> list[Record]:
+    """One record per (DEM state, model, quantity)."""
+    recs: list[Record] = []
+    for res in results:
+        st = _state(res)
+        core = dem_core(res)
+        for v in models:
+            try:
+                pr = predict(v, st)
+            except ValueError as exc:
+                recs.append(Record(CASE, v, "no_solution", {**st, "reason": str(exc)[:80]}))
+                continue
+            pred = {"phi_core": pr.core(pr.phi), "gamma_dot_core": pr.core(pr.gamma_dot),
+                    "T_core": pr.core(pr.Theta), "p_core": pr.core(pr.p),
+                    "tau_core": pr.core(pr.tau), "tau_over_p_core": pr.core(pr.tau / pr.p)}
+            for q, val in pred.items():
+                d, se = core.get(q, (None, None))
+                recs.append(Record.compare(CASE, v, q, st, d, se, val))
+            if "phi_core" in core and "gamma_dot_core" in core and core["gamma_dot_core"][0] > 0:
+                try:
+                    loc = predict_local(v, st, core["phi_core"][0], core["gamma_dot_core"][0])
+                except ValueError:
+                    continue
+                for q, val in loc.items():
+                    d, se = core.get(q, (None, None))
+                    recs.append(Record.compare(CASE, f"{v}-local", q, st, d, se, val))
+    return recs
+
+
+# ---------------------------------------------------------------------------- figures
+def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Path) -> Path:
+    """φ, u, T across the gap: DEM (if any) and the three model variants."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 3, figsize=(11, 3.6), sharey=True)
+    H = state["H"]
+    if res is not None:
+        prof = res["profiles"]
+        z = np.array(prof["z"], dtype=float)
+        z0 = 0.5 * (np.nanmin(z) + np.nanmax(z)) - 0.5 * H
+        for a, q in zip(ax, ("phi", "ux", "T")):
+            m, s = _arr(prof, q)
+            a.errorbar(m, z - z0, xerr=s, fmt="o", ms=3, color="k", label="DEM")
+    colours = {"paper": "C0", "refit": "C1", "stock": "C2"}
+    for v in MODELS:
+        try:
+            pr = predict(v, state)
+        except ValueError:
+            continue
+        for a, y in zip(ax, (pr.phi, pr.u, pr.Theta)):
+            a.plot(y, pr.z, "-", color=colours[v], label=f"model {v}")
+    ax[0].set_xlabel("φ")
+    ax[1].set_xlabel("u_x / (γ̄ d)")
+    ax[2].set_xlabel("T / (γ̄ d)²")
+    ax[0].set_ylabel("z / d")
+    ax[2].set_xscale("log")
+    ax[0].legend(fontsize=7)
+    title = (f"Couette H = {H:g} d, φ̄ = {state['phi']:g}, e = {state['e']:g}, "
+             f"μ = {state['mu']:g}: model walls no slip, zero Θ flux")
+    if res is None:
+        title += " — no DEM data"
+    fig.suptitle(title, fontsize=9)
+    out = save_figure(fig, path)
+    plt.close(fig)
+    return out
+
+
+def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 3.8))
+    for series in conv.get("series", []):
+        ns = [r["n"] for r in series["rows"]]
+        for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
+            ax.loglog(ns, [r["err"][q] for r in series["rows"]], mk + "-",
+                      label=f"{series['label']}: {q}")
+    if conv.get("series"):
+        n0 = np.array([min(r["n"] for s in conv["series"] for r in s["rows"]),
+                       max(r["n"] for s in conv["series"] for r in s["rows"])], dtype=float)
+        ax.loglog(n0, 1e-2 * (n0 / n0[0]) ** -2, "k:", label="slope −2")
+    ax.axhline(1e-3, color="grey", lw=0.8)
+    ax.set_xlabel("cells across the gap N")
+    ax.set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
+    ax.legend(fontsize=6)
+    ax.set_title("1-D Couette: OpenFOAM vs the mkt.model BVP", fontsize=9)
+    out = save_figure(fig, path)
+    plt.close(fig)
+    return out
+
+
+# ---------------------------------------------------------------------------- OpenFOAM
+FOAM_SET = {"h": 0.01, "U": 0.5, "phi_mean": 0.3, "e": 0.9, "mu": 0.5, "theta_wall_factor": 0.5}
+"""The verification state: gap 10 d (d = 1 mm, ρs = 2500 kg/m³), γ̄ = 100 1/s, φ̄ = 0.3,
+e = 0.9, μ = 0.5, wall Θ half the homogeneous value (colder walls: Θ boundary layers)."""
+
+
+def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
+                theta_pressure_gradient: bool = False, end_time: float = 6.0,
+                delta_t: float = 2e-3, workdir: Path | None = None,
+                progress: bool = True) -> dict[str, Any]:
+    """Run the 1-D OpenFOAM Couette on meshes ``ns``; the errors against the BVP."""
+    from . import foam1d
+    s = FOAM_SET
+    m = bvp.material(variant, s["e"], s["mu"])
+    hom = bvp.couette_homogeneous(m, s["h"], s["U"], s["phi_mean"])
+    Tw = s["theta_wall_factor"] * float(hom.Theta[0])
+    workdir = Path(workdir or REPO / "runs" / "validation" / "couette1D")
+    rows = []
+    prof = None
+    for n in ns:
+        c = foam1d.CouetteCase(n=int(n), h=s["h"], U=s["U"], phi_mean=s["phi_mean"],
+                               Theta_wall=Tw, e=s["e"], mu=s["mu"], variant=variant,
+                               end_time=end_time, delta_t=delta_t, write_interval=1.0,
+                               theta_pressure_gradient=theta_pressure_gradient)
+        if prof is None:
+            prof = bvp.couette(m, s["h"], s["U"], s["phi_mean"], Theta_wall=Tw,
+                               balance=c.balance, tol=1e-10)
+        case = workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}_n{n}"
+        t0 = time.monotonic()
+        foam1d.write_case(case, c)
+        wall = foam1d.run_case(case)
+        st = foam1d.read_state(case)
+        rows.append({"n": int(n), "err": foam1d.compare(st, prof, s["h"]),
+                     "steadiness": foam1d.steadiness(case), "wall_s": round(wall, 1),
+                     "gas": foam1d.gas_terms(st, prof, 1e-3), "time": st["time"]})
+        if progress:
+            print(f"couette1D {variant} n={n}: {rows[-1]['err']} "
+                  f"({time.monotonic() - t0:.0f} s)", flush=True)
+    for q in ("u", "Theta", "phi"):
+        orders = foam1d.convergence([r["err"][q] for r in rows], [r["n"] for r in rows])
+        for r, o in zip(rows, orders):
+            r.setdefault("order", {})[q] = o
+    return {"label": f"{variant}, ThetaPressureGradient {'on' if theta_pressure_gradient else 'off'}"
+                     f" (BVP balance '{'p' if theta_pressure_gradient and variant != 'stock' else 'phi'}')",
+            "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
+            "Theta_wall": Tw, "set": s, "end_time": end_time, "delta_t": delta_t, "rows": rows}
+
+
+def load_convergence(path: Path = CONVERGENCE) -> dict[str, Any]:
+    if not Path(path).is_file():
+        return {"series": []}
+    return json.loads(Path(path).read_text())
+
+
+def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> None:
+    from datetime import datetime, timezone
+    import platform
+    data = {"created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "host": platform.node(),
+            "definition": "max over cells |f_OpenFOAM - f_BVP| / max |f_BVP| at the cell "
+                          "centres, f = u, Theta, phi; order = log(e_{k-1}/e_k)/log(n_k/n_{k-1})",
+            "series": series}
+    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
+
+
+def convergence_records(conv: dict[str, Any]) -> list[Record]:
+    """The OpenFOAM-vs-BVP errors as records (model 'openfoam-<variant>', dem = BVP)."""
+    recs = []
+    for s in conv.get("series", []):
+        for r in s["rows"]:
+            for q in ("u", "Theta", "phi"):
+                state = {"N": r["n"], "phi": s["set"]["phi_mean"], "e": s["set"]["e"],
+                         "mu": s["set"]["mu"], "H": s["set"]["h"] / 1e-3,
+                         "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off"}
+                recs.append(Record(CASE, f"openfoam-{s['variant']}", f"{q}_vs_bvp", state,
+                                   None, None, r["err"][q], r["err"][q]))
+    return recs
+
+
+# ---------------------------------------------------------------------------- entry points
+def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> list[Record]:
+    """Records from the committed DEM data and the committed OpenFOAM convergence table;
+    figures (profiles DEM vs models, convergence) into ``figures``."""
+    res = load_dem(data_dir)
+    recs = records(res)
+    conv = load_convergence()
+    recs += convergence_records(conv)
+    if figures is not None:
+        figures = Path(figures)
+        if res:
+            for r in res:
+                st = _state(r)
+                plot_profiles(r, st, figures / f"couette_H{st['H']:g}_phi{st['phi']:g}"
+                                               f"_e{st['e']:g}_mu{st['mu']:g}.png")
+        else:
+            for t in MODEL_CURVES:
+                st = _state(t)
+                plot_profiles(None, st, figures / f"couette_H{st['H']:g}_phi{st['phi']:g}"
+                                                  f"_e{st['e']:g}_mu{st['mu']:g}.png")
+        if conv.get("series"):
+            plot_convergence(conv, figures / "couette_openfoam_convergence.png")
+    return recs
+
+
+def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR,
+        foam: bool = True) -> list[Record]:
+    """The OpenFOAM verification series (a few minutes on 2 cores), then :func:`report`.
+
+    The DEM Couette campaign is run by ``mkt dem`` (dem_calibration/campaigns); this
+    uses whatever results it has committed.
+    """
+    if foam:
+        series = [verify_foam(progress=progress)]
+        save_convergence(series)
+    return report(figures=figures)
+
+
+def summary(recs: list[Record]) -> str:
+    lines = []
+    dem = [r for r in recs if r.dem is not None and r.rel_error is not None]
+    if not dem:
+        lines.append("couette: no DEM data (dem_calibration/data/validation/couette has no "
+                     "finished result): model curves only")
+    for m in MODELS + tuple(f"{v}-local" for v in MODELS):
+        for q in ("T_core", "tau_over_p_core"):
+            errs = [r.rel_error for r in dem if r.model == m and r.quantity == q]
+            if errs:
+                lines.append(f"couette {m:12s} {q:16s}: rel. error {100 * min(errs):+.1f} % ... "
+                             f"{100 * max(errs):+.1f} % over {len(errs)} states")
+    fo = [r for r in recs if r.model.startswith("openfoam")]
+    if fo:
+        nmax = max(r.state["N"] for r in fo)
+        worst = max(r.prediction for r in fo if r.state["N"] == nmax)
+        lines.append(f"couette OpenFOAM vs BVP on N = {nmax}: max rel. difference {worst:.2e}")
+    return "\n".join(lines) + "\n"

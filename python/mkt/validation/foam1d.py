@@ -1,0 +1,409 @@
+"""OpenFOAM 1-D plane Couette case (twoPhaseEulerFoam) and its comparison with the BVP.
+
+The case template is ``python/mkt/validation/cases/couette1D`` (phase properties,
+thermophysical properties); this module writes a copy under ``runs/`` with N cells
+across the gap: the mesh (one cell along x, cyclic; one along y, empty; N cells in z
+between the walls ``bottom`` at z = 0 moving at −U and ``top`` at z = h at +U), the
+initial fields (φ̄ uniform, the linear velocity profile for both phases, Θ the
+homogeneous steady value) and the particle model, then runs blockMesh and the solver
+to steady state.
+
+Boundary conditions, identical to :func:`mkt.validation.bvp.couette`: particle
+velocity ``fixedValue`` ±U (no slip); Θ ``fixedValue`` Θw or ``zeroGradient``;
+α ``zeroGradient``; the closed gap keeps its particles (∫φ dz = φ̄ h).
+
+The gas does not matter (see :func:`gas_terms` and docs/validation.md): density
+1.16 kg/m³ (perfect gas at 10⁵ Pa, 300 K, Cp = 1e9 J/(kg K) so that T and the density stay constant and the gap keeps its solids), viscosity 1e-12 Pa s, Schiller–Naumann
+drag; its size relative to the stresses and to the dissipation is computed from the
+run's own fields.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..params import DEFAULT, Parameters
+from ..tables import coefficient_dictionary
+from . import bvp
+
+TEMPLATE = Path(__file__).resolve().parent / "cases" / "couette1D"
+REPO = bvp.REPO
+RHO_GAS = 1e5 * 28.9 / (8314.47 * 300.0)
+MU_GAS = 1e-12
+
+_HEADER = """\
+/*--------------------------------*- C++ -*----------------------------------*\\
+  mkt: 1-D plane Couette (python/mkt/validation/foam1d.py)
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       {cls};
+    object      {obj};
+}}
+
+"""
+
+
+def _write(path: Path, body: str, cls: str = "dictionary") -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(_HEADER.format(cls=cls, obj=path.name) + body + "\n")
+
+
+@dataclass(frozen=True)
+class CouetteCase:
+    """Set-up of one 1-D Couette run (SI units)."""
+
+    n: int
+    h: float = 0.02
+    U: float = 1.0
+    phi_mean: float = 0.3
+    Theta_wall: float | None = None
+    e: float = 0.9
+    mu: float = 0.5
+    variant: str = "paper"
+    end_time: float = 20.0
+    delta_t: float = 2e-3
+    write_interval: float = 1.0
+    theta_pressure_gradient: bool = True
+
+    @property
+    def balance(self) -> str:
+        """The BVP's cross-gap balance matching this case: 'p' or 'phi'."""
+        return "p" if (self.theta_pressure_gradient and self.variant != "stock") else "phi"
+
+    def check(self) -> None:
+        if not (isinstance(self.n, int) and 2 <= self.n <= 100000):
+            raise ValueError(f"n = {self.n!r} cells is outside the valid range [2, 100000]")
+        for name in ("h", "U", "end_time", "delta_t", "write_interval"):
+            v = getattr(self, name)
+            if not (v > 0 and math.isfinite(v)):
+                raise ValueError(f"{name} = {v!r} is outside the valid range (0, inf)")
+        if self.variant not in bvp.VARIANTS:
+            raise ValueError(f"variant = {self.variant!r} must be one of {bvp.VARIANTS}")
+        if not (0 < self.phi_mean < 0.6):
+            raise ValueError(f"phi_mean = {self.phi_mean!r} is outside the valid range (0, 0.6)")
+        if self.Theta_wall is not None and not self.Theta_wall > 0:
+            raise ValueError(f"Theta_wall = {self.Theta_wall!r} is outside the valid range "
+                             f"(0, inf)")
+
+
+def _turbulence(c: CouetteCase, params: Parameters) -> str:
+    if c.variant == "stock":
+        return f"""\
+simulationType  RAS;
+RAS
+{{
+    RASModel        kineticTheory;
+    turbulence      on;
+    printCoeffs     on;
+    kineticTheoryCoeffs
+    {{
+        equilibrium             off;
+        e                       {c.e!r};
+        alphaMax                0.64;
+        alphaMinFriction        0.63;   // above every phi of the case: no friction
+        residualAlpha           1e-4;
+        viscosityModel          Gidaspow;
+        conductivityModel       Gidaspow;
+        granularPressureModel   Lun;
+        frictionalStressModel   JohnsonJackson;
+        radialModel             CarnahanStarling;
+        JohnsonJacksonCoeffs
+        {{
+            Fr                      0.05;
+            eta                     2;
+            p                       5;
+            phi                     28.5;
+            alphaDeltaMin           0.05;
+        }}
+    }}
+}}
+"""
+    body = "\n".join("        " + ln for ln in coefficient_dictionary(params).splitlines()
+                     if not ln.startswith(("/*", "\\*", "  ")))
+    return f"""\
+simulationType  RAS;
+RAS
+{{
+    RASModel        ChialvoSundaresan;
+    turbulence      on;
+    printCoeffs     on;
+    ChialvoSundaresanCoeffs
+    {{
+{body}
+        e                       {c.e!r};
+        mu                      {c.mu!r};
+        equilibrium             off;
+        ThetaPressureGradient   {'on' if c.theta_pressure_gradient else 'off'};
+        conductivityCorrection  none;
+        residualAlpha           1e-4;
+        maxNut                  1000;
+        frictionalStressModel   none;
+        writeDiagnostics        on;
+    }}
+}}
+"""
+
+
+def _patches(walls: str, cyc: str = "type cyclic;") -> str:
+    return ("boundaryField\n{\n"
+            f"    left {{ {cyc} }}\n    right {{ {cyc} }}\n"
+            "    frontAndBack { type empty; }\n"
+            f"{walls}}}\n")
+
+
+def _scalar(path: Path, dims: str, internal: str, walls: str) -> None:
+    _write(path, f"dimensions {dims};\ninternalField {internal};\n" + _patches(walls),
+           "volScalarField")
+
+
+def write_case(case: Path, c: CouetteCase) -> None:
+    """Write the case folder ``case`` (removed first if it exists)."""
+    c.check()
+    mat = bvp.material(c.variant, c.e, c.mu)
+    if case.exists():
+        shutil.rmtree(case)
+    (case / "constant").mkdir(parents=True)
+    for f in (TEMPLATE / "constant").iterdir():
+        shutil.copy(f, case / "constant" / f.name)
+    _write(case / "constant" / "g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 0);",
+           "uniformDimensionedVectorField")
+    _write(case / "constant" / "turbulenceProperties.particles", _turbulence(c, mat.params))
+    lib = REPO / "platform" / "lib" / "libmktKineticTheoryModels.so"
+    libs = f'libs ("{lib}");' if c.variant != "stock" else ""
+    _write(case / "system" / "controlDict", f"""\
+application     twoPhaseEulerFoam;
+{libs}
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         {c.end_time!r};
+deltaT          {c.delta_t!r};
+writeControl    runTime;
+writeInterval   {c.write_interval!r};
+purgeWrite      2;
+writeFormat     ascii;
+writePrecision  17;
+writeCompression off;
+timeFormat      general;
+timePrecision   8;
+runTimeModifiable false;
+adjustTimeStep  no;
+""")
+    _write(case / "system" / "fvSchemes", """\
+ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes
+{
+    default                         Gauss linear;
+    "div\\(phi,alpha.*\\)"            Gauss vanLeer;
+    "div\\(phir,alpha.*\\)"           Gauss vanLeer;
+}
+laplacianSchemes { default Gauss linear uncorrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default uncorrected; }
+""")
+    _write(case / "system" / "fvSolution", """\
+solvers
+{
+    "alpha.*"
+    {
+        nAlphaCorr      1;
+        nAlphaSubCycles 1;
+        smoothLimiter   0.1;
+        implicitPhasePressure yes;
+        solver          smoothSolver;
+        smoother        symGaussSeidel;
+        tolerance       1e-14;
+        relTol          0;
+        minIter         1;
+    }
+    p_rgh { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }
+    p_rghFinal { $p_rgh; }
+    "U.*" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-14; relTol 0; minIter 1; }
+    "(h|e).*" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0; minIter 1; maxIter 5; }
+    "Theta.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-15; relTol 0; minIter 1; }
+}
+PIMPLE
+{
+    nOuterCorrectors 1;
+    nCorrectors      1;
+    nNonOrthogonalCorrectors 0;
+    pRefCell        0;
+    pRefValue       1e5;
+}
+relaxationFactors { equations { ".*" 1; } }
+""")
+    dz = c.h / c.n
+    w = dz   # width of the single cell in x and y (any value: 1-D)
+    _write(case / "system" / "blockMeshDict", f"""\
+scale 1;
+vertices
+(
+    (0 0 0) ({w!r} 0 0) ({w!r} {w!r} 0) (0 {w!r} 0)
+    (0 0 {c.h!r}) ({w!r} 0 {c.h!r}) ({w!r} {w!r} {c.h!r}) (0 {w!r} {c.h!r})
+);
+blocks ( hex (0 1 2 3 4 5 6 7) (1 1 {c.n}) simpleGrading (1 1 1) );
+boundary
+(
+    left {{ type cyclic; neighbourPatch right; faces ( (0 4 7 3) ); }}
+    right {{ type cyclic; neighbourPatch left; faces ( (1 2 6 5) ); }}
+    bottom {{ type wall; faces ( (0 3 2 1) ); }}
+    top {{ type wall; faces ( (4 5 6 7) ); }}
+    frontAndBack {{ type empty; faces ( (0 1 5 4) (3 7 6 2) ); }}
+);
+""")
+    zc = (np.arange(c.n) + 0.5) * dz
+    ulin = -c.U + 2.0 * c.U * zc / c.h
+    hom = bvp.couette_homogeneous(mat, c.h, c.U, c.phi_mean)
+    T0 = float(hom.Theta[0])
+    zg = "    \"(bottom|top)\" { type zeroGradient; }\n"
+    zero = case / "0"
+    _scalar(zero / "alpha.particles", "[0 0 0 0 0 0 0]", f"uniform {c.phi_mean!r}", zg)
+    _scalar(zero / "alpha.air", "[0 0 0 0 0 0 0]", f"uniform {1.0 - c.phi_mean!r}", zg)
+    tw = (zg if c.Theta_wall is None else
+          f"    \"(bottom|top)\" {{ type fixedValue; value uniform {c.Theta_wall!r}; }}\n")
+    _scalar(zero / "Theta.particles", "[0 2 -2 0 0 0 0]", f"uniform {T0!r}", tw)
+    for ph in ("particles", "air"):
+        _scalar(zero / f"T.{ph}", "[0 0 0 1 0 0 0]", "uniform 300", zg)
+        calc = "    \"(bottom|top)\" { type calculated; value uniform 0; }\n"
+        _scalar(zero / f"nut.{ph}", "[0 2 -1 0 0 0 0]", "uniform 0", calc)
+        _scalar(zero / f"alphat.{ph}", "[1 -1 -1 0 0 0 0]", "uniform 0", calc)
+        vec = "\n".join(f"({float(x)!r} 0 0)" for x in ulin)
+        _write(zero / f"U.{ph}", f"""\
+dimensions [0 1 -1 0 0 0 0];
+internalField nonuniform List<vector> {c.n}
+(
+{vec}
+);
+""" + _patches(f"""\
+    bottom {{ type fixedValue; value uniform ({-c.U!r} 0 0); }}
+    top {{ type fixedValue; value uniform ({c.U!r} 0 0); }}
+"""), "volVectorField")
+    _scalar(zero / "p", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
+            "    \"(bottom|top)\" { type calculated; value uniform 1e5; }\n")
+    _scalar(zero / "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
+            "    \"(bottom|top)\" { type fixedFluxPressure; value uniform 1e5; }\n")
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    env.setdefault("WM_PROJECT_VERSION", "v1912")
+    lib = str(REPO / "platform" / "lib")
+    env["LD_LIBRARY_PATH"] = lib + (":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
+    return env
+
+
+def run_case(case: Path, nice: int = 10) -> float:
+    """blockMesh and twoPhaseEulerFoam in ``case``; returns the wall time (s)."""
+    t0 = time.perf_counter()
+    for app in ("blockMesh", "twoPhaseEulerFoam"):
+        with open(case / f"log.{app}", "w") as log:
+            r = subprocess.run(["nice", "-n", str(nice), app], cwd=case, stdout=log,
+                               stderr=subprocess.STDOUT, env=_env())
+        if r.returncode != 0:
+            tail = (case / f"log.{app}").read_text()[-2000:]
+            raise RuntimeError(f"{app} failed in {case} (exit {r.returncode}):\n{tail}")
+    return time.perf_counter() - t0
+
+
+_NUM = r"[-+0-9.eEinfINFnaN]+"
+
+
+def read_field(path: Path) -> np.ndarray:
+    """Internal field of an ascii OpenFOAM field file (scalar → (n,), vector → (n, 3))."""
+    text = path.read_text()
+    m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", text)
+    if m is None:
+        m2 = re.search(r"internalField\s+uniform\s+(\(?[^;]*\)?);", text)
+        if m2 is None:
+            raise RuntimeError(f"{path}: no internalField")
+        v = np.array([float(x) for x in m2.group(1).strip("()").split()])
+        return v
+    kind, n = m.group(1), int(m.group(2))
+    body = text[m.end():]
+    vals = np.array([float(x) for x in re.findall(_NUM, body[:body.index("\n)")])])
+    return vals.reshape(n, 3) if kind == "vector" else vals[:n]
+
+
+def times(case: Path) -> list[str]:
+    out = []
+    for d in case.iterdir():
+        try:
+            float(d.name)
+        except ValueError:
+            continue
+        if d.is_dir() and d.name != "0":
+            out.append(d.name)
+    return sorted(out, key=float)
+
+
+def read_state(case: Path, time_name: str | None = None) -> dict[str, np.ndarray]:
+    """u (x-velocity of the particles), Θ, φ, gas u at the latest (or given) time."""
+    t = time_name or times(case)[-1]
+    d = case / t
+    out = {"u": read_field(d / "U.particles")[:, 0], "Theta": read_field(d / "Theta.particles"),
+           "phi": read_field(d / "alpha.particles"), "u_air": read_field(d / "U.air")[:, 0],
+           "time": float(t)}
+    return out
+
+
+def steadiness(case: Path) -> float:
+    """Largest relative change of u, Θ, φ between the last two written times."""
+    ts = times(case)
+    if len(ts) < 2:
+        return math.inf
+    a, b = read_state(case, ts[-2]), read_state(case, ts[-1])
+    return max(float(np.max(np.abs(a[k] - b[k])) / np.max(np.abs(b[k])))
+               for k in ("u", "Theta", "phi"))
+
+
+def compare(state: dict[str, np.ndarray], prof: bvp.Profile, h: float) -> dict[str, float]:
+    """Relative differences max|f_foam − f_bvp| / max|f_bvp| at the cell centres."""
+    n = state["u"].size
+    zc = (np.arange(n) + 0.5) * h / n
+    ref = prof.at(zc)
+    return {k: float(np.max(np.abs(state[k] - ref[k])) / np.max(np.abs(ref[k])))
+            for k in ("u", "Theta", "phi")}
+
+
+def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, d: float = 1e-3) -> dict[str, float]:
+    """Size of the gas's terms relative to the particle terms (Schiller–Naumann drag).
+
+    K = 0.75 Cd Re ρg νg φ/d², Cd Re = 24(1 + 0.15 Re^0.687) (Re < 1000) or 0.44 Re,
+    Re = |u − u_air| d/νg.  Returns the drag force K|Δu| over τ/h (the stress
+    gradient scale), and the drag damping 3KΘ of the Θ equation over Γ.
+    """
+    nu_g = MU_GAS / RHO_GAS
+    slip = np.abs(state["u"] - state["u_air"])
+    Re = np.maximum(slip * d / nu_g, 1e-3)
+    CdRe = np.where(Re < 1000, 24.0 * (1.0 + 0.15 * Re ** 0.687), 0.44 * Re)
+    K = 0.75 * CdRe * RHO_GAS * nu_g * state["phi"] / d ** 2
+    n = slip.size
+    zc = (np.arange(n) + 0.5) * prof.z[-1] / n
+    Gamma = np.interp(zc, prof.z, prof.Gamma)
+    tau = float(np.mean(np.abs(prof.tau)))
+    h = float(prof.z[-1])
+    return {"drag_force_over_stress_gradient": float(np.max(K * slip) / (tau / h)),
+            "drag_damping_over_dissipation": float(np.max(3 * K * state["Theta"] / Gamma)),
+            "max_slip_m_per_s": float(np.max(slip)), "K_max": float(np.max(K))}
+
+
+def convergence(errors: list[float], ns: list[int]) -> list[float | None]:
+    """Observed order log(e_{k−1}/e_k)/log(n_k/n_{k−1}) (None for the first mesh)."""
+    out: list[float | None] = [None]
+    for k in range(1, len(ns)):
+        out.append(math.log(errors[k - 1] / errors[k]) / math.log(ns[k] / ns[k - 1]))
+    return out
