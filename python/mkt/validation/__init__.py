@@ -3,9 +3,11 @@
 
 Each case is a module of this package named in :data:`CASES`; it provides
 
-    run(*, progress: bool = True) -> list[Record]      run or reuse DEM and model runs
-    report(*, figures: Path | None) -> list[Record]    from committed data only; writes
-                                                         figures into ``figures`` if given
+    run(*, progress: bool = True, figures: Path | None) -> list[Record]
+        run or reuse the DEM campaign and the model runs, then as report()
+    report(*, figures: Path | None) -> list[Record]
+        from committed data only; writes figures into ``figures`` if given
+    summary(records) -> str            (optional) text printed under the table
 
 and a case plugs in by adding its module and its name here.  ``mkt validate`` is
 :mod:`mkt.validation.cli`.

@@ -283,3 +283,25 @@ def summary(recs: list[Record]) -> str:
                          f"{100 * max(errs):+.1f} % (worst {100 * worst:+.1f} %, "
                          f"median |err| {100 * float(np.median(np.abs(errs))):.1f} %)")
     return "\n".join(lines) + ("\n" if lines else "")
+
+
+def markdown_table(points: list[dict[str, Any]]) -> str:
+    """The docs' table: DEM s* ± se, onset, box, and every model's s* with its error."""
+    head = ("| φ | e | μ | N | L/d | DEM s* ± se | onset t* (replicas) | window T^-1/2 growth | "
+            + " | ".join(MODELS) + " |")
+    lines = [head, "|" + "---|" * (8 + len(MODELS))]
+    for p in points:
+        st = p["state"]
+        reps = p["replicas"]
+        on = [r["onset_time_star"] for r in reps if r["onset_time_star"] is not None]
+        onset = f"{min(on):.3g} ({len(on)}/{len(reps)})" if on else "none"
+        g0 = min(r["fit"]["growth_start"] for r in reps)
+        g1 = min(r["fit"]["growth_end"] for r in reps)
+        cells = []
+        for m in MODELS:
+            v = s_star(m, st["phi"], st["e"], st["mu"])
+            cells.append(f"{v:.3g} ({100 * (v / p['s_star'] - 1):+.0f} %)")
+        lines.append(f"| {st['phi']} | {st['e']} | {st['mu']} | {p['box']['N']} | "
+                     f"{p['box']['L_over_d']:.1f} | {p['s_star']:.4g} ± {p['s_star_se']:.2g} | "
+                     f"{onset} | {g0:.2f}–{g1:.2f} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

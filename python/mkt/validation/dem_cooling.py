@@ -238,8 +238,9 @@ def load_campaign(path: str | Path = CAMPAIGN_FILE) -> CoolingCampaign:
     out = out if out.is_absolute() else REPO_ROOT / "dem_calibration" / out
     wd = Path(raw.get("workdir", f"runs/validation/{name}"))
     wd = wd if wd.is_absolute() else REPO_ROOT / wd
-    # cheapest first (planned particle-steps ~ N / s*): dense, inelastic points cool fastest
-    points.sort(key=lambda c: c.n_particles / s_star_estimate(c.state))
+    # frictionless points first (the engine check against Garzó–Dufty), then cheapest
+    # first (planned particle-steps ~ N / s*: dense, inelastic points cool fastest)
+    points.sort(key=lambda c: (c.state.mu > 0, c.n_particles / s_star_estimate(c.state)))
     return CoolingCampaign(name=name, path=path, points=points, settings=settings, output=out,
                            workdir=wd, seed=seed, description=str(raw.get("description", "")),
                            raw=raw)
@@ -722,9 +723,7 @@ def run_campaign(c: CoolingCampaign, *, retry_failed: bool = False, progress: bo
     written atomically once.  SIGINT/SIGTERM stop after keeping the completed chunks."""
     from tqdm import tqdm
 
-    from ..dem.campaign import _install_signal_handlers, _Lock, _restore_signal_handlers
     from ..errors import Locked
-    from ..dem.campaign import CampaignLocked
 
     stop = stop or threading.Event()
     todo = [p for p in c.points
@@ -734,11 +733,10 @@ def run_campaign(c: CoolingCampaign, *, retry_failed: bool = False, progress: bo
     def log(msg: str) -> None:
         print(f"{_dt.datetime.now():%Y-%m-%d %H:%M:%S} {msg}", file=sys.stderr, flush=True)
 
-    try:
-        lock = _Lock(c)  # type: ignore[arg-type]  (needs only .workdir)
-        lock.__enter__()
-    except CampaignLocked as exc:
-        raise Locked(str(exc)) from None
+    lock = _lock(c.workdir / "campaign.lock")
+    if lock is None:
+        raise Locked(f"cooling campaign {c.name} is already being run by another process "
+                     f"(lock {c.workdir / 'campaign.lock'})")
     old = _install_signal_handlers(stop)
     try:
         c.output.mkdir(parents=True, exist_ok=True)
@@ -775,8 +773,54 @@ def run_campaign(c: CoolingCampaign, *, retry_failed: bool = False, progress: bo
         bar.close()
     finally:
         _restore_signal_handlers(old)
-        lock.__exit__(None, None, None)
+        lock.close()
     return counts
+
+
+def _lock(path: Path):
+    """An exclusive flock on ``path`` (the open file; closing it releases), or None if
+    another process holds it."""
+    import fcntl
+    import os
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fh = open(path, "a+")
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        fh.close()
+        return None
+    fh.seek(0)
+    fh.truncate()
+    fh.write(f"{os.getpid()}\n")
+    fh.flush()
+    return fh
+
+
+def _install_signal_handlers(stop: threading.Event):
+    """SIGINT/SIGTERM set ``stop`` (engines are stopped, completed chunks kept); a second
+    signal raises KeyboardInterrupt.  Only from the main thread."""
+    import signal
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def handler(signum, frame):
+        if stop.is_set():
+            raise KeyboardInterrupt
+        stop.set()
+        print(f"\ncooling campaign: {signal.Signals(signum).name} received: stopping "
+              f"(completed chunks are kept; run again to resume)", file=sys.stderr)
+
+    old = {s_: signal.getsignal(s_) for s_ in (signal.SIGINT, signal.SIGTERM)}
+    for s_ in old:
+        signal.signal(s_, handler)
+    return old
+
+
+def _restore_signal_handlers(old) -> None:
+    import signal
+    if old:
+        for s_, h in old.items():
+            signal.signal(s_, h)
 
 
 def load_results(output: Path, include_failed: bool = False) -> list[dict[str, Any]]:
