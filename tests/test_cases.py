@@ -1,4 +1,4 @@
-"""Tutorial cases through `mkt case` (issue 6): short versions of every tutorial.
+"""Tutorial cases through `mkt case`: short versions of every tutorial.
 
 The full runs (and the pressure-drop and momentum-balance check on a fluidised bed)
 are behind commands: `bash scripts/main.sh`, `mkt case compare` (README, Tutorials).
@@ -124,6 +124,31 @@ def test_solids_inventory_error_is_a_time_step_error(tmp_path):
     assert d_ref > 2e-8                       # resolved: several written digits
     assert abs(d_tol - d_ref) < 2e-8          # the tolerance does not matter
     assert d_half < d_ref / 1.8               # at least first order in the time step
+
+
+@pytest.mark.openfoam
+def test_homogeneous_shear_runs_as_a_copy(tmp_path):
+    """`mkt case run homogeneousShear`: a copy like the others; the tutorial's files are
+    not touched, RESUME continues from the latest time, NP > 1 is refused by name."""
+    import hashlib
+
+    def digest():
+        src = cases.TUTORIALS / "homogeneousShear"
+        return {p.relative_to(src).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+                for p in sorted(src.rglob("*")) if p.is_file()}
+
+    before = digest()
+    run = cases.run_case("homogeneousShear", tmp_path / "hs", end_time=0.05, write_interval=0.05,
+                         progress=False)
+    assert (run / "0.05" / "Theta.particles").exists()
+    cases.run_case("homogeneousShear", run, end_time=0.1, write_interval=0.05, resume=True,
+                   progress=False)
+    log = (run / "log.twoPhaseEulerFoam").read_text()
+    assert "Time = 0.06\n" in log and "Time = 0.01\n" not in log     # continued, not restarted
+    assert (run / "0.1" / "Theta.particles").exists()
+    with pytest.raises(RuntimeError, match="NP = 2: homogeneousShear runs serially"):
+        cases.run_case("homogeneousShear", tmp_path / "np2", np_=2, end_time=0.05, progress=False)
+    assert digest() == before
 
 
 def test_bed_height_definition():

@@ -3,7 +3,8 @@
 Both tests use one run of a copy of tutorials/inclinedChute on a coarse column (30
 cells across the depth instead of 90) with the ChialvoSundaresan model at 25 deg
 through the `mkt case run` runner (Allrun: build of the phaseAcceleration source,
-blockMesh, setFields, twoPhaseEulerFoam), then tutorials/inclinedChute/postprocess.py.
+blockMesh, setFields, twoPhaseEulerFoam), then its report, `mkt case report
+inclinedChute` (mkt.cases.chute).
 
 The physics check is an independent, closed-form truth, not a number of the model:
 Newton's second law for the part of the layer above every face,
@@ -29,17 +30,15 @@ import json
 import math
 import os
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from mkt import cases
+from mkt.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
-CASE = ROOT / "tutorials" / "inclinedChute"
 MKT_LIB = ROOT / "platform" / "lib" / "libmktKineticTheoryModels.so"
 COARSE = {"system/blockMeshDict": {"ny": 30}}
 
@@ -71,10 +70,7 @@ def chute_run(tmp_path_factory) -> tuple[Path, dict, Path]:
             else:
                 os.environ[k] = v
     out = base / "figures"
-    proc = subprocess.run([sys.executable, str(CASE / "postprocess.py"), str(run), "--out", str(out)],
-                          capture_output=True, text=True, timeout=300,
-                          env={**os.environ, **cases.OPENFOAM_ENV})
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert main(["case", "report", "inclinedChute", "--run-dir", str(run), "--out", str(out)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert len(summary) == 1
     return run, next(iter(summary.values())), out

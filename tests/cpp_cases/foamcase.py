@@ -1,14 +1,14 @@
 """Helpers for the C++ plug-in tests: copy a stock tutorial, edit it, run OpenFOAM.
 
 The tests use the installed Debian OpenFOAM v1912 (/usr/bin, /usr/lib) and the
-plug-in libraries installed by ``scripts/setup.sh`` in ``platform/lib``. Every case
-is a copy of a stock ``RAS/fluidisedBed`` tutorial (gzip'ed files unpacked) in a
-temporary folder.
+plug-in libraries installed by ``scripts/setup.sh`` in ``platform/lib`` (or
+``$MKT_PLATFORM/lib``). Every case is a copy of a stock ``RAS/fluidisedBed`` tutorial
+(gzip'ed files unpacked) in a temporary folder. The environment, time directories,
+fields and running a program are :mod:`mkt.foam`'s.
 """
 from __future__ import annotations
 
 import gzip
-import os
 import re
 import shutil
 import subprocess
@@ -16,8 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
-PLATFORM_LIB = ROOT / "platform" / "lib"
+from mkt import foam
+
+ROOT = foam.ROOT
+PLATFORM_LIB = foam.lib_dir(required=False)
 EXAMPLES = Path("/usr/share/doc/openfoam-examples/examples/multiphase")
 
 FAMILIES = {
@@ -49,26 +51,15 @@ def lib_path(family: str) -> Path:
 
 
 def foam_env(extra: dict[str, str] | None = None) -> dict[str, str]:
-    env = dict(os.environ)
-    env["WM_PROJECT_DIR"] = "/usr/share/openfoam"
-    env["WM_PROJECT_VERSION"] = "v1912"
-    env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
-    env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
-    env["OMPI_MCA_btl_vader_single_copy_mechanism"] = "none"
-    # do not spin while waiting (the machine has 2 cores and other work)
-    env["OMPI_MCA_mpi_yield_when_idle"] = "1"
-    env.pop("FOAM_SIGFPE", None)
-    if extra:
-        env.update(extra)
-    return env
+    """mkt.foam.openfoam_env (FOAM_SIGFPE=true: a NaN stops the solver)."""
+    return foam.openfoam_env(extra)
 
 
 def run(case: Path, args: list[str], log: str, *, timeout: float = 1800,
         env: dict[str, str] | None = None, check: bool = True) -> subprocess.CompletedProcess:
-    """Run an OpenFOAM program in ``case``; stdout+stderr go to case/<log>."""
-    proc = subprocess.run(args, cwd=case, env=foam_env(env), stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, timeout=timeout)
-    (case / log).write_text(proc.stdout)
+    """Run an OpenFOAM program in ``case``; stdout+stderr go to case/<log>;
+    AssertionError with the end of the log if it fails and ``check``."""
+    proc = foam.run_tool(args, case, log, env=env, timeout=timeout, check=False)
     if check and proc.returncode != 0:
         tail = "\n".join(proc.stdout.splitlines()[-40:])
         raise AssertionError(f"{' '.join(args)} failed in {case} (exit {proc.returncode}):\n{tail}")
@@ -175,15 +166,8 @@ def stock_kt_ras(viscosity: str = "Gidaspow", conductivity: str = "Gidaspow",
 
 
 def time_dirs(case: Path) -> list[str]:
-    out = []
-    for p in case.iterdir():
-        if p.is_dir():
-            try:
-                float(p.name)
-            except ValueError:
-                continue
-            out.append(p.name)
-    return sorted(out, key=float)
+    """The names of the time directories of a case, in time order."""
+    return [p.name for p in foam.time_dirs(case)]
 
 
 def latest_time(case: Path) -> str:
@@ -192,10 +176,7 @@ def latest_time(case: Path) -> str:
 
 def read_field(case: Path, time: str, name: str) -> np.ndarray:
     """The internal field of a volScalarField (uniform expanded by the caller's size)."""
-    from foamlib import FoamFieldFile
-
-    v = FoamFieldFile(case / time / name).internal_field
-    return np.asarray(v, dtype=np.float64)
+    return foam.read_field(case / time / name)
 
 
 _NAN = re.compile(rb"(?<![A-Za-z_])(nan|inf)(?![A-Za-z_])", re.I)

@@ -2,19 +2,18 @@
 
 The applications (``src_cpp/applications``) are installed by ``scripts/setup.sh`` to
 ``platform/bin``; ``MKT_PLATFORM`` overrides the platform folder (tests, builds
-elsewhere). OpenFOAM programs run with ``WM_PROJECT_DIR=/usr/share/openfoam``
-(Debian build, no bashrc) and ``platform/lib`` on ``LD_LIBRARY_PATH``.
+elsewhere). The OpenFOAM environment, the platform folder and running a program with
+its log are :mod:`mkt.foam` (one place for every part of mkt).
 """
 
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+
+from ..foam import SetupError, openfoam_env, platform_dir, run_tool
 
 __all__ = ["FAMILIES", "repo_root", "platform_dir", "find_app", "plugin_library",
            "openfoam_env", "run_tool", "write_foam_dict", "foam_list", "make_chain_case",
@@ -27,17 +26,8 @@ FAMILIES = {
 """family -> (evaluation application, plug-in library)."""
 
 
-class SetupError(ValueError):
-    """A program or library the verification needs is missing (exit status 2)."""
-
-
 def repo_root() -> Path:
     return Path(__file__).resolve().parents[3]
-
-
-def platform_dir() -> Path:
-    env = os.environ.get("MKT_PLATFORM")
-    return Path(env) if env else repo_root() / "platform"
 
 
 def find_app(family: str) -> Path:
@@ -57,34 +47,6 @@ def plugin_library(family: str) -> Path:
         raise SetupError(f"{path.name} not found at {path}: build and install the C++ "
                          f"project (bash scripts/setup.sh) or set MKT_PLATFORM")
     return path
-
-
-def openfoam_env() -> dict[str, str]:
-    env = dict(os.environ)
-    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    env.setdefault("WM_PROJECT_VERSION", "v1912")
-    lib = str(platform_dir() / "lib")
-    env["LD_LIBRARY_PATH"] = lib + (":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
-    # OpenFOAM's floating-point trap stays on (etc/controlDict default): a NaN or a
-    # division by zero inside a closure stops the application
-    env.setdefault("FOAM_SIGFPE", "true")
-    return env
-
-
-def run_tool(args: Sequence[str | os.PathLike[str]], cwd: Path, log: str) -> None:
-    """Run an OpenFOAM program in ``cwd``, output to ``cwd/log``; raise on failure."""
-    exe = str(args[0])
-    if os.sep not in exe and shutil.which(exe) is None:
-        raise SetupError(f"{exe} not found on PATH (install the Debian openfoam package)")
-    with open(cwd / log, "w") as fh:
-        env = openfoam_env()
-        env["PWD"] = str(Path(cwd).resolve())
-        r = subprocess.run([str(a) for a in args], cwd=cwd, stdout=fh,
-                           stderr=subprocess.STDOUT, env=env)
-    if r.returncode != 0:
-        tail = "\n".join((cwd / log).read_text(errors="replace").splitlines()[-25:])
-        raise RuntimeError(f"{Path(exe).name} failed (exit {r.returncode}) in {cwd}; "
-                           f"end of {log}:\n{tail}")
 
 
 # ----------------------------------------------------------------------------- I/O

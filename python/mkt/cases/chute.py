@@ -1,10 +1,9 @@
-#!/usr/bin/env python3
-"""Post-processing of the inclinedChute tutorial: profiles, history, stress balance.
+"""The report of the inclinedChute tutorial: profiles, history, stress balance.
 
-    python postprocess.py [CASE] [--time T] [--out DIR] [--compare LABEL=CASE ...]
+    mkt case report inclinedChute [--run-dir RUN] [--time T] [--out DIR] [--compare [LABEL=]RUN ...]
 
-CASE defaults to the current folder. Writes PNG figures (default CASE/figures) and
-``summary.json``, and prints the check numbers:
+RUN defaults to runs/inclinedChute. Writes PNG figures (default reports/inclinedChute)
+and ``summary.json`` (atomically, mkt.fileio), and prints the check numbers:
 
 * profiles.png   alpha.particles, U.particles/U.air and Theta.particles across the
                  depth at time T (default: the latest written time);
@@ -38,15 +37,15 @@ pPrime*grad(alpha) = (dp/dalpha at fixed Theta) grad(alpha), the Theta-gradient 
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
-import os
-import re
-import sys
 from pathlib import Path
 
 import numpy as np
+
+from .. import foam
+from ..fileio import atomic_write_text, save_figure
+from .report import plt as _plt
 
 G_DEFAULT = 9.81
 DENSE = 0.3          # alpha above which a cell belongs to the granular layer
@@ -59,11 +58,6 @@ NEWTON_LOWER = 0.25  # "lower part": faces with more than this fraction of the b
 # reading
 # ----------------------------------------------------------------------------------
 
-def _env() -> None:
-    os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    os.environ.setdefault("WM_PROJECT_VERSION", "v1912")
-
-
 def _dict(path: Path):
     from foamlib import FoamFile
 
@@ -71,15 +65,7 @@ def _dict(path: Path):
 
 
 def _times(case: Path) -> list[str]:
-    out = []
-    for p in case.iterdir():
-        try:
-            float(p.name)
-        except ValueError:
-            continue
-        if p.is_dir() and (p / "alpha.particles").exists():
-            out.append(p.name)
-    return sorted(out, key=float)
+    return [p.name for p in foam.time_dirs(case, "alpha.particles")]
 
 
 def setup(case: Path) -> dict:
@@ -119,25 +105,13 @@ def _frictional_pressure(alpha: np.ndarray, coeffs) -> np.ndarray:
 
 def fields(case: Path, time: str, info: dict) -> dict:
     """The column at one time, ordered by y (cell centres from writeCellCentres)."""
-    from foamlib import FoamCase, FoamFieldFile
-
-    _env()
     tdir = case / time
-    cc = FoamCase(case)[time].cell_centers()
-    y = np.asarray(cc.internal_field, dtype=float)[:, 1]
-
+    y = foam.cell_centres(case, time)[:, 1]
     n = len(y)
 
     def read(name):
         path = tdir / name
-        if not path.exists():
-            return None
-        v = np.asarray(FoamFieldFile(path).internal_field, dtype=float)
-        if v.ndim == 0:                          # uniform scalar
-            return np.full(n, float(v))
-        if v.shape == (3,) and n != 3:           # uniform vector
-            return np.tile(v, (n, 1))
-        return v
+        return foam.read_field(path, n) if path.exists() else None
 
     out = {"y": y}
     for name in ("alpha.particles", "alpha.air", "Theta.particles", "nut.particles",
@@ -150,27 +124,15 @@ def fields(case: Path, time: str, info: dict) -> dict:
     for k in out:
         out[k] = out[k][order]
     if len(np.unique(np.round(out["y"], 12))) != len(out["y"]):
-        raise ValueError(f"{case}: the mesh is not one cell wide (postprocess.py expects "
+        raise ValueError(f"{case}: the mesh is not one cell wide (the chute report expects "
                          "the quasi-1-D column of the tutorial)")
     return out
 
 
 def series(case: Path, function: str) -> tuple[np.ndarray, np.ndarray]:
-    """A function-object time series, joined over restarts (numbers of the first
-    field; vectors as rows)."""
-    base = case / "postProcessing" / function
-    if not base.is_dir():
-        raise ValueError(f"{case} has no postProcessing/{function}")
-    rows: dict[float, list[float]] = {}
-    for start in sorted(base.iterdir(), key=lambda p: float(p.name)):
-        for dat in sorted(start.glob("*.dat")):
-            for line in dat.read_text().splitlines():
-                if not line.strip() or line.startswith("#"):
-                    continue
-                nums = [float(x) for x in re.split(r"[\s()]+", line.strip()) if x]
-                rows[nums[0]] = nums[1:]
-    t = np.array(sorted(rows))
-    return t, np.array([rows[k] for k in t])
+    """A function-object time series joined over restarts (mkt.foam.load_series), every
+    column (vectors as three columns)."""
+    return foam.load_series(case, function, all_columns=True)
 
 
 # ----------------------------------------------------------------------------------
@@ -336,30 +298,12 @@ def _drift(case: Path) -> float:
 
 
 def _execution(case: Path) -> dict:
-    log = case / "log.twoPhaseEulerFoam"
-    if not log.exists():
-        return {}
-    text = log.read_text(errors="replace")
-    ex = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s", text)
-    steps = len(re.findall(r"^Time = ", text, re.M))
-    if not ex:
-        return {}
-    return {"execution_time_s": float(ex[-1][0]), "clock_time_s": float(ex[-1][1]),
-            "time_steps": steps}
+    return foam.execution(case / "log.twoPhaseEulerFoam")
 
 
 # ----------------------------------------------------------------------------------
 # figures
 # ----------------------------------------------------------------------------------
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
 
 def figures(runs: dict[str, tuple[Path, dict, dict, dict]], out: Path) -> list[Path]:
     plt = _plt()
@@ -384,7 +328,7 @@ def figures(runs: dict[str, tuple[Path, dict, dict, dict]], out: Path) -> list[P
     ax[0].legend(fontsize=7)
     fig.suptitle("profiles across the depth at the last time: " + ", ".join(
         f"{k} t = {v[1]['time']:g} s" for k, v in runs.items()), fontsize=9)
-    written.append(_save(fig, out / "profiles.png"))
+    written.append(save_figure(fig, out / "profiles.png"))
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -398,7 +342,7 @@ def figures(runs: dict[str, tuple[Path, dict, dict, dict]], out: Path) -> list[P
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    written.append(_save(fig, out / "history.png"))
+    written.append(save_figure(fig, out / "history.png"))
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(6, 5))
@@ -421,47 +365,43 @@ def figures(runs: dict[str, tuple[Path, dict, dict, dict]], out: Path) -> list[P
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     ax.set_title(r"momentum balance: $\tau/p_w$ = tan $\theta$ at steady state", fontsize=9)
-    written.append(_save(fig, out / "stress.png"))
+    written.append(save_figure(fig, out / "stress.png"))
     plt.close(fig)
     return written
 
 
-def _save(fig, path: Path) -> Path:
-    tmp = path.with_name(f".{path.stem}.tmp.png")
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    os.replace(tmp, path)
-    return path
+def _label(s: dict, label: str | None) -> str:
+    return label or f"{s['model']} {s['theta_deg']:.0f}°"
 
 
-# ----------------------------------------------------------------------------------
-
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("case", nargs="?", default=".", help="case folder (default: .)")
-    ap.add_argument("--time", help="time directory to analyse (default: the latest)")
-    ap.add_argument("--out", help="figure folder (default: CASE/figures)")
-    ap.add_argument("--label", help="label of CASE in the figures (default: model and angle)")
-    ap.add_argument("--compare", action="append", default=[], metavar="[LABEL=]CASE",
-                    help="overlay another run (repeatable)")
-    ap.add_argument("--tail", type=float, default=0.25,
-                    help="window (s) over which the mean velocity must not change by more "
-                         "than 2%% to count as steady (default 0.25)")
-    args = ap.parse_args(argv)
-    case = Path(args.case).resolve()
-    runs = {}
-    s, f, b = summarise(case, args.time, args.tail)
-    runs[args.label or f"{s['model']} {s['theta_deg']:.0f}°"] = (case, s, f, b)
-    for other in args.compare:
-        label, _, path = other.partition("=")
+def chute_report(run: Path, out: Path, time: str | None = None, label: str | None = None,
+                 compare: list[str] | None = None, tail: float = 0.25) -> dict[str, dict]:
+    """Write the chute figures and summary.json of ``run`` (and of the ``compare``
+    runs, each ``[LABEL=]RUN``) to ``out``; returns the summaries (label → numbers)."""
+    runs: dict[str, tuple[Path, dict, dict, dict]] = {}
+    run = Path(run).resolve()
+    s, f, b = summarise(run, time, tail)
+    runs[_label(s, label)] = (run, s, f, b)
+    for other in compare or []:
+        lab, _, path = other.partition("=")
         if not path:
-            label, path = "", other
-        so, fo, bo = summarise(Path(path).resolve(), None, args.tail)
-        runs[label or f"{so['model']} {so['theta_deg']:.0f}°"] = (Path(path).resolve(), so, fo, bo)
-    out = Path(args.out) if args.out else case / "figures"
+            lab, path = "", other
+        if not Path(path).is_dir():
+            raise ValueError(f"--compare run folder {path!r} does not exist")
+        so, fo, bo = summarise(Path(path).resolve(), None, tail)
+        runs[_label(so, lab)] = (Path(path).resolve(), so, fo, bo)
+    out = Path(out)
     written = figures(runs, out)
     summary = {k: v[1] for k, v in runs.items()}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    for label, (_c, s, _f, _b) in runs.items():
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    print_summaries(summary)
+    print("figures: " + ", ".join(str(p) for p in written))
+    return summary
+
+
+def print_summaries(summary: dict[str, dict]) -> None:
+    """The check numbers of chute_report on the terminal."""
+    for label, s in summary.items():
         print(f"{label}: theta = {s['theta_deg']:.2f} deg (tan = {s['tan_theta']:.4f}), "
               f"t = {s['time']:g} s: {s['state']}; mean U = {s['mean_velocity_m_s']:.5g} m/s "
               f"(drift {100 * s['mean_velocity_drift_over_tail']:+.2f} % over the last "
@@ -480,9 +420,3 @@ def main(argv: list[str] | None = None) -> int:
         if "execution_time_s" in s:
             print(f"    {s['time_steps']} time steps, execution {s['execution_time_s']:.1f} s, "
                   f"clock {s['clock_time_s']:.1f} s; solids volume drift {s['solids_volume_drift']:.1e}")
-    print("figures: " + ", ".join(str(p) for p in written))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
