@@ -206,3 +206,20 @@ def test_tiny_chute_below_the_friction_angle_stops_with_basal_tau_over_p_tan_the
     assert abs(g["mu_base"]["mean"] - math.tan(math.radians(theta + 1.0))) > 0.01
     # no flowing particle left the box above the base and all are counted
     assert r["metadata"]["N_atoms"] > su.n_flow
+
+
+def test_h_stop_is_bracketed_by_the_largest_stopped_and_smallest_flowing_depth():
+    from mkt.dem.flows import h_stop_brackets
+
+    def res(theta, h, state):
+        return {"status": "done", "kind": "chute", "state": state,
+                "case": {"kind": "chute", "e": 0.9, "mu": 0.5, "theta": theta, "h": h}}
+    rows = h_stop_brackets([res(22, 5, "stopped"), res(22, 8, "stopped"), res(22, 12, "steady"),
+                            res(22, 20, "accelerating"), res(24, 10, "steady"),
+                            res(26, 4, "decelerating"), {"status": "failed", "kind": "chute"}])
+    by = {r["theta"]: r for r in rows}
+    assert (by[22]["h_stopped"], by[22]["h_flowing"], by[22]["h_stop"],
+            by[22]["h_stop_halfwidth"]) == (8, 12, 10.0, 2.0)
+    assert by[24]["h_stop"] is None and by[24]["h_flowing"] == 10
+    # a decelerating run neither stopped nor flows steadily: it brackets nothing
+    assert by[26]["h_stopped"] is None and by[26]["h_flowing"] is None

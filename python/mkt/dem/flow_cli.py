@@ -63,13 +63,9 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
 
 def _cmd_hstop(args: argparse.Namespace) -> int:
-    from .flows import h_stop_brackets
-    from .store import load_results  # noqa: F401
-    from pathlib import Path
-    import json
+    from .flows import h_stop_brackets, load_flow_results
 
-    files = sorted(Path(args.directory).glob("chute_*.json"))
-    rows = h_stop_brackets([json.loads(f.read_text()) for f in files])
+    rows = h_stop_brackets(load_flow_results(args.directory, "chute"))
     for r in rows:
         hs = (f"{r['h_stop']:.1f} +- {r['h_stop_halfwidth']:.1f}" if r["h_stop"] is not None
               else "not bracketed")

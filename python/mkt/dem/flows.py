@@ -970,6 +970,26 @@ def _flow_failed(case, fs, su, seed, campaign, engine, prog, message, log_tail) 
             "metadata": _flow_metadata(case, fs, su, seed, engine, prog)}
 
 
+def load_flow_results(directory: Path | str, kind: str | None = None, *,
+                      include_failed: bool = False) -> list[dict[str, Any]]:
+    """The result files (schema mkt.dem.flow/1) in ``directory``, of one kind if given;
+    failed runs only if include_failed.  Sorted by key."""
+    import json
+    out = []
+    for f in sorted(Path(directory).glob("*.json")):
+        try:
+            d = json.loads(f.read_text())
+        except (OSError, json.JSONDecodeError):
+            continue
+        if not isinstance(d, dict) or d.get("schema") != FLOW_SCHEMA:
+            continue
+        if kind is not None and d.get("kind") != kind:
+            continue
+        if d.get("status") == "done" or include_failed:
+            out.append(d)
+    return out
+
+
 def h_stop_brackets(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """h_stop(theta) bracketed by finished chute runs of one (e, mu): for each theta the
     largest h that stopped and the smallest h that flowed (steady or accelerating).
