@@ -44,6 +44,7 @@ __all__ = [
     "f", "eeff", "K_prime", "psi", "M", "M_dense", "beta", "I", "I_prime", "chi", "B",
     "eta", "delta_tau", "delta_Gamma", "kappa_star", "kappa", "lambda_bulk",
     "SteadyShear", "steady_shear", "SourceTerms", "source_terms",
+    "SHEAR_CORRECTIONS", "shear_ratio_weight",
 ]
 
 
@@ -473,6 +474,44 @@ def delta_Gamma(phi: ArrayLike, H: ArrayLike, B: ArrayLike, Kprime_M: ArrayLike)
 
 
 # =============================================================================
+# beyond the paper: unsheared states (shearCorrection shearRatio, docs/model.md)
+# =============================================================================
+
+SHEAR_CORRECTIONS = ("none", "shearRatio")
+"""Values of ``shearCorrection``: Table I as printed, or weighted by the shear ratio."""
+
+PHIF_TORQUATO = 0.49
+"""φf of Torquato's g0, Eq. (12): the unsheared (isotropic) limit of g0 under shearRatio."""
+
+
+def shear_ratio_weight(r: ArrayLike) -> Array:
+    """Weight w(r) = 1 − (1 − min(r, 1)²)² of the shear-induced parts of Table I.
+
+    r = γ̇d/√(T/M) is the local shear rate over the steady-shear rate that would
+    hold the local T at the local φ (T = M(γ̇d)², Eq. 29), so r = 1 in steady simple
+    shear. w is even in γ̇ with w ≈ 2r² for r → 0 (isotropic quantities of a sheared
+    structure change at second order in the shear rate), w = 1 for r ≥ 1, and C¹
+    at r = 1 (w′(1) = 0). Not in the paper (docs/model.md, "Unsheared states").
+    """
+    q = np.minimum(_check_nonnegative("r", r), 1.0) ** 2
+    return 1.0 - (1.0 - q) ** 2
+
+
+def _shear_ratio_weight(p: Array, T: Array, gdd: Array, e: Array, ef: Array,
+                        g: Array, phic: Array, params: Parameters) -> tuple[Array, Array]:
+    """w(r) and the steady-shear γ̇d = √(T/M) of the local (φ, T), M of Eq. (30) with
+    the g0 of Eq. (31) (Table I's steady state). Where M = ∞ (e = 1, μ = 0) or T = 0,
+    r = ∞ for γ̇ > 0 and w = 1; at γ̇ = 0 and T = 0 (a cold, static packing) w = 1 too.
+    """
+    Ms = _M(J(p, e, g), _K(p, g, ef),
+            _dense(p, phic, params.alpha1, params.deltaPhiReg, True))[0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gdd_ss = np.sqrt(T / Ms)               # 0 where M = ∞
+        q = np.where(gdd >= gdd_ss, 1.0, (gdd / gdd_ss) ** 2)
+    return 1.0 - (1.0 - q) ** 2, gdd_ss
+
+
+# =============================================================================
 # Garzó–Dufty pseudothermal conductivity (c* = 0) and bulk viscosity
 # =============================================================================
 
@@ -724,7 +763,8 @@ class SourceTerms:
 def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLike,
                  mu: ArrayLike, d: ArrayLike, rho_s: ArrayLike,
                  params: Parameters = DEFAULT, *,
-                 conductivityCorrection: Literal["none", "deltaTau"] = "none") -> SourceTerms:
+                 conductivityCorrection: Literal["none", "deltaTau"] = "none",
+                 shearCorrection: Literal["none", "shearRatio"] = "none") -> SourceTerms:
     """Per-cell quantities of the dynamic model, Table I, regularised (docs/model.md).
 
     Inputs: φ in [0, 1], T ≥ 0 (m²/s²), γ̇ ≥ 0 (1/s), e in (0, 1], μ ≥ 0, d > 0 (m),
@@ -734,10 +774,20 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     viscosities, GD conductivity (times δλ = 1 or δτ) and the intermediate factors.
 
     ``gammaCoeff`` = Γ/T is the implicit dissipation coefficient of the Θ equation.
+
+    ``shearCorrection``: ``"none"`` is Table I as printed; ``"shearRatio"`` is the
+    extension beyond the paper of docs/model.md ("Unsheared states"): the
+    shear-induced parts of Table I (the α2 term of g0, δΓ − 1, the quasi-static χ)
+    are weighted by the shear ratio r = γ̇d/√(T/M), so that the model is Table I
+    exactly wherever r ≥ 1 (steady simple shear has r = 1) and Garzó–Dufty with
+    eeff and Torquato's g0 at r = 0 (:func:`shear_ratio_weight`).
     """
     if conductivityCorrection not in ("none", "deltaTau"):
         raise ValueError(f"conductivityCorrection = {conductivityCorrection!r} must be "
                          f"'none' or 'deltaTau'")
+    if shearCorrection not in SHEAR_CORRECTIONS:
+        raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
+                         f"{', '.join(SHEAR_CORRECTIONS)}")
     ee = _check_e(e)
     m = params.check_mu(mu)
     _check_e_mu(ee, m)
@@ -753,11 +803,20 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     etas = params.interpolate(params.etasTable, m)
     delta = params.deltaPhiReg
     g, gp = _g0_CS2013(pe, phic, params.alpha2, delta, True)
+    fm = _f(m, params)
+    ef = ee - fm
+    gdd = gd * dd
+    gdd_chi = gdd                     # the γ̇d entering χ, Eq. (41)
+    w = None
+    if shearCorrection == "shearRatio":
+        w, gdd_ss = _shear_ratio_weight(pe, Tv, gdd, ee, ef, g, phic, params)
+        gT, gTp = _g0_torquato(pe, phic, PHIF_TORQUATO, delta, True)
+        g = g - (1.0 - w) * (g - gT)  # = g0 of Eq. (31) exactly where w = 1
+        gp = gp - (1.0 - w) * (gp - gTp)
+        gdd_chi = np.maximum(gdd, gdd_ss)
 
     Hv = H(pe, ee, g)
     Jv = J(pe, ee, g)
-    fm = _f(m, params)
-    ef = ee - fm
     Kp = _K(pe, g, ef)
     Ms, KpM = _M(Jv, Kp, _dense(pe, phic, params.alpha1, delta, True))
     bt = _beta(pe, ee, m, g, fm, params, Jv)
@@ -765,14 +824,15 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
 
     n = params.chiExponent
     sqrtHT = np.sqrt(Hv * Tv)
-    gdd = gd * dd
     a = (params.I0 * pe * sqrtHT) ** n
-    gn = gdd ** n
+    gn = gdd_chi ** n
     ch = gn / np.maximum(a + gn, VSMALL)      # Eq. (41) in the C++ form, finite at T = 0
     Ip = gdd / np.maximum(pe * sqrtHT, VSMALL)
     Bv = _B(bt, ch, params)
     dtau = Bv / bt
     dGam = delta_Gamma(pe, Hv, Bv, KpM)
+    if w is not None:
+        dGam = dGam - (1.0 - w) * (dGam - 1.0)   # δΓ of Eq. (51) where w = 1, 1 at w = 0
 
     pr = rs * Hv * Tv
     tau_s = etas * (1.0 - ch) * pr
