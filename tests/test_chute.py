@@ -2,7 +2,7 @@
 
 Both tests use one run of a copy of tutorials/inclinedChute on a coarse column (30
 cells across the depth instead of 90) with the ChialvoSundaresan model at 25 deg
-through the `mkt case run` runner (Allrun: build of the phaseAcceleration source,
+through the `mkt case run` runner (Allrun: the installed phaseAcceleration fvOption,
 blockMesh, setFields, twoPhaseEulerFoam), then its report, `mkt case report
 inclinedChute` (mkt.cases.chute).
 
@@ -20,8 +20,8 @@ tau/p = tan(theta) with p the normal stress from the weight. The run is short (0
 the layer is still accelerating), so the transient term is kept: dM/dt from the last
 two written times, 0.02 s apart (second order at the midpoint).
 
-Cost: ~12 s CPU for the solver, ~12 s for building the phaseAcceleration source,
-~5 s for the post-processing; 1-2 min on a loaded 2-core machine.
+Cost: ~12 s CPU for the solver, ~5 s for the report; 1-2 min on a loaded 2-core
+machine.
 """
 
 from __future__ import annotations
@@ -47,8 +47,6 @@ pytestmark = [
                        reason="OpenFOAM (twoPhaseEulerFoam) is not installed"),
     pytest.mark.skipif(not MKT_LIB.exists(),
                        reason="the mkt C++ library is not built (platform/lib)"),
-    pytest.mark.skipif(shutil.which("g++") is None,
-                       reason="g++ is needed to build the phaseAcceleration source"),
 ]
 
 
@@ -57,7 +55,7 @@ def chute_run(tmp_path_factory) -> tuple[Path, dict, Path]:
     """One short run (0.3 s, writes every 0.02 s) and its post-processing, shared by
     the tests of this module."""
     base = tmp_path_factory.mktemp("chute")
-    env = {"MKT_CHUTE_LIB": str(base / "lib"), "ANGLE": "25", "MODEL": "ChialvoSundaresan"}
+    env = {"ANGLE": "25", "MODEL": "ChialvoSundaresan"}
     old = {k: os.environ.get(k) for k in env}
     os.environ.update(env)
     try:
