@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..fileio import save_figure
 from .store import load_results
 
 
@@ -60,7 +61,7 @@ def rheology_figures(data_dirs: list[Path], out: Path) -> list[Path]:
         fig.suptitle(f"homogeneous simple shear, mu = {mu:g}")
         fig.tight_layout()
         path = out / f"dem_rheology_mu{mu:g}.png"
-        fig.savefig(path, dpi=120)
+        save_figure(fig, path, dpi=120)
         plt.close(fig)
         paths.append(path)
     return paths

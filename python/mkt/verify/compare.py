@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..fileio import atomic_write_text
+from ..fileio import atomic_write_text, save_figure
 from .references import Reference
 
 __all__ = ["QuantityResult", "compare", "format_table", "plot_errors", "write_json"]
@@ -145,10 +145,8 @@ def plot_errors(path: Path, phi: np.ndarray, errs: dict[str, np.ndarray], title:
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize=5.5, ncol=2, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
-    tmp.replace(path)
     return path
 
 
