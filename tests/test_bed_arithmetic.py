@@ -121,3 +121,22 @@ def test_negative_controls(synthetic, tmp_path):
     with pytest.raises(ValueError, match=f"fewer than {bed.MIN_SERIES}"):
         bed.dp_over_weight(run, t_start=0.95)
     assert math.isfinite(float(np.mean(x)))
+
+
+def test_pooled_dp_over_weight_of_two_synthetic_runs(tmp_path):
+    """Two runs of known Δp/W series: the pooled mean is their sample-weighted mean
+    (over t ≥ each run's start), and the running-average figure is written."""
+    from mkt.cases.bed_report import pooled_figure
+
+    t = np.arange(1, 101) * 0.01
+    r1 = 1.0 + 0.05 * np.sin(5.0 * t)
+    r2 = 0.98 + 0.05 * np.cos(3.0 * t)
+    make_run(tmp_path / "a", r1, t)
+    make_run(tmp_path / "b", r2, t)
+    chains = [(tmp_path / "a", 0.2), (tmp_path / "b", 0.5)]
+    pooled, series = bed.pooled_dp_over_weight(chains)
+    expected = np.concatenate([r1[t >= 0.2 - 1e-12], r2[t >= 0.5 - 1e-12]]).mean()
+    assert pooled["mean"] == pytest.approx(expected, rel=1e-12)
+    assert [c["samples"] for c in pooled["chains"]] == [len(x) for _t, x in series] == [81, 51]
+    png = pooled_figure(chains, series, pooled, tmp_path / "fig" / "pooled.png")
+    assert png.stat().st_size > 5000

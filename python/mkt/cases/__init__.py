@@ -7,7 +7,7 @@ One module per job:
 * :mod:`mkt.cases.bed` — the bed physics: pressure drop Δp against the bed weight W
   (area, buoyancy, gas head), bed height, pooled time averages and their errors,
   the phase-pressure force (definitions in its docstring);
-* :mod:`mkt.cases.report` — the bed report's figures and ``summary.json``;
+* :mod:`mkt.cases.bed_report` — the bed report's figures and ``summary.json``;
 * :mod:`mkt.cases.chute` — the inclinedChute report (profiles, history, τ/p = tan θ);
 * :mod:`mkt.cases.export` — a run's cell fields as XDMF or VTU for ParaView (meshio);
 * :mod:`mkt.cases.cli` — ``mkt case list|run|report|compare|export``.
@@ -24,7 +24,7 @@ from .bed import (G, HEIGHT_THRESHOLD, MIN_SERIES, bed_height, bed_summary,
                   pooled_dp_over_weight, pooled_time_average, pprime_interpolation,
                   pressure_drop, pressure_drop_series)
 from .cli import add_subparser
-from .report import pooled_figure, report
+from .bed_report import pooled_figure, report
 from .run import CASES, TUTORIALS, CaseInfo, case_info, run_case
 
 __all__ = ["CASES", "TUTORIALS", "CaseInfo", "case_info", "run_case", "load_series", "G",

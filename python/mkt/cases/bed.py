@@ -327,7 +327,7 @@ def pooled_dp_over_weight(chains: list[tuple[Path, float]]
     """Pooled time average of Δp/W over independent runs of one bed, each as
     (run folder, start of its average [s]); see pooled_time_average. Returns the
     pooled result and each run's (t, Δp/W) series (for the figure of
-    mkt.cases.report.pooled_figure)."""
+    mkt.cases.bed_report.pooled_figure)."""
     series = [dp_over_weight(run, t_start) for run, t_start in chains]
     out = pooled_time_average([x for _t, x in series])
     for c, (run, t_start), (t, _x) in zip(out["chains"], chains, series):

@@ -45,7 +45,7 @@ import numpy as np
 
 from .. import foam
 from ..fileio import atomic_write_text, save_figure
-from .report import plt as _plt
+from .bed_report import plt as _plt
 
 G_DEFAULT = 9.81
 DENSE = 0.3          # alpha above which a cell belongs to the granular layer

@@ -9,7 +9,7 @@ from typing import Any
 
 from ..fileio import atomic_write_text
 from .bed import pooled_dp_over_weight
-from .report import pooled_figure, report
+from .bed_report import pooled_figure, report
 from .run import CASES, ROOT, TUTORIALS, case_info, run_case
 
 __all__ = ["add_subparser"]
