@@ -89,6 +89,7 @@ def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: i
         raise ValueError(f"--np = {np_} must be >= 1")
     if end_time is not None and not end_time > 0:
         raise ValueError(f"--end-time = {end_time} must be > 0")
+    env = foam.openfoam_env({"NP": str(np_)})      # a wrong MKT_PLATFORM stops here
     run = (Path(run_dir) if run_dir is not None else ROOT / "runs" / name).resolve()
     if run == (TUTORIALS / name).resolve():
         raise ValueError(f"--run-dir = {str(run)!r} is the tutorial itself; runs go to a copy")
@@ -116,7 +117,6 @@ def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: i
         for key, value in entries.items():
             _set_entry(run / rel, key, value)
     t_end = float(_get_entry(control, "endTime"))
-    env = foam.openfoam_env({"NP": str(np_)})
     if resume:
         env["RESUME"] = "1"
     solver = str(_get_entry(control, "application"))
