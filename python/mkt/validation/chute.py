@@ -18,6 +18,9 @@ atan(max η_ss) (faster: no steady state, it accelerates).  A hot or cold base
 (:func:`bvp.chute` with ``Theta_base``) is the BVP's non-local version; it needs a
 normal load at the surface (p_top > 0) because Θ → 0 at a free surface.
 
+The model layer carries the DEM layer's weight (``derived.weight_pressure``): its depth
+is weight/(φθ cosθ); the Froude number uses h_count as the DEM's definition does.
+
 Quantities: ``flows`` (1 steady flow, 0 no steady flow: DEM 1 for state steady),
 ``phi_core`` (middle half of the layer), ``u_mean`` (√(gd)), ``froude``, ``T_core``
 (g d), ``theta_stop`` (degrees, against the DEM bracket of the stopping angle at each
@@ -106,11 +109,23 @@ def theta_range(variant: str, e: float, mu: float) -> tuple[float, float]:
     return bvp.theta_stop(m), math.degrees(math.atan(float(np.max(et))))
 
 
-def predict(variant: str, state: dict[str, float]) -> bvp.Profile | None:
-    """The closed-form steady layer (DEM units), or None where the model has none."""
+def predict(variant: str, state: dict[str, float],
+            weight: float | None = None) -> bvp.Profile | None:
+    """The closed-form steady layer (DEM units), or None where the model has none.
+
+    ``weight``: the DEM layer's normal weight per area ρs g cosθ ∫φ dz (ρs g d units);
+    the model layer then carries the same solids (depth weight/(φθ cosθ)), otherwise
+    its depth is h.
+    """
     m = bvp.material(variant, state["e"], state["mu"], d=1.0, rho_s=1.0)
+    h = state["h"]
+    if weight is not None:
+        ph = bvp.phi_theta(m, state["theta"])
+        if ph is None:
+            return None
+        h = weight / (ph * math.cos(math.radians(state["theta"])))
     try:
-        return bvp.chute_local(m, state["h"], state["theta"], g=1.0)
+        return bvp.chute_local(m, h, state["theta"], g=1.0)
     except bvp.NoSolution:
         return None
 
@@ -121,7 +136,7 @@ def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> 
         st = _state(res)
         dem = dem_values(res)
         for v in models:
-            pr = predict(v, st)
+            pr = predict(v, st, (res.get("derived") or {}).get("weight_pressure"))
             pred: dict[str, float | None] = {"flows": 0.0 if pr is None else 1.0}
             if pr is not None:
                 th = math.radians(st["theta"])
@@ -130,11 +145,7 @@ def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> 
                              "T_core": pr.core(pr.Theta)})
             for q, val in pred.items():
                 d, se = dem.get(q, (None, None))
-                if q == "flows":
-                    recs.append(Record(CASE, v, q, st, d, None, val,
-                                       None if d is None else val - d))
-                else:
-                    recs.append(Record.compare(CASE, v, q, st, d, se, val))
+                recs.append(Record.compare(CASE, v, q, st, d, se, val))
     # the stopping angle: DEM brackets (largest stopped theta < smallest flowing theta at one h)
     for (e, mu, h), br in _theta_brackets(results).items():
         lo, hi = br
@@ -177,8 +188,9 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
         for a, q in zip(ax, ("phi", "ux", "T")):
             m, s = _arr(prof, q)
             a.errorbar(m, z, xerr=s, fmt="o", ms=3, color="k", label=f"DEM ({res.get('state')})")
+    weight = ((res or {}).get("derived") or {}).get("weight_pressure")
     for v, c in zip(MODELS, ("C0", "C1", "C2")):
-        pr = predict(v, state)
+        pr = predict(v, state, weight)
         if pr is None:
             ax[0].plot([], [], color=c, label=f"model {v}: no steady flow")
             continue
@@ -219,7 +231,9 @@ def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
                 fr.append(np.nan if pr is None else
                           pr.mean_u / math.sqrt(math.cos(math.radians(th)) * h))
             if np.any(np.isfinite(fr)):
-                ax.plot(hs, fr, ls, color=col, lw=1, label=f"{v} {th:g}°" if k == 0 or ls == "-" else None)
+                ax.plot(hs, fr, ls, color=col, lw=1, label=f"{th:g}°" if ls == "-" else None)
+    for v, ls in (("paper", "-"), ("refit", "--"), ("stock", ":")):
+        ax.plot([], [], ls, color="grey", label=f"model {v}")
     ax.set_xlabel("h / d")
     ax.set_ylabel("Fr = ū / √(g h cos θ)")
     ax.set_yscale("log")
@@ -252,6 +266,7 @@ def plot_h_stop(results, e: float, mu: float, path: Path) -> Path:
     ax.set_xlabel("θ (degrees)")
     ax.set_ylabel("h / d")
     ax.set_xlim(10, 35)
+    ax.set_ylim(0, 1.1 * max([_state(r)["h"] for r in sel] + [40.0]))
     ax.legend(fontsize=6)
     ax.set_title(f"h_stop(θ), e = {e:g}, μ = {mu:g}" + ("" if sel else " — no DEM data"),
                  fontsize=9)

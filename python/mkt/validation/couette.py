@@ -228,10 +228,17 @@ e = 0.9, μ = 0.5, wall Θ half the homogeneous value (colder walls: Θ boundary
 
 
 def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
-                theta_pressure_gradient: bool = False, end_time: float = 6.0,
+                theta_pressure_gradient: bool = False, end_time: float = 3.0,
                 delta_t: float = 2e-3, workdir: Path | None = None,
                 progress: bool = True) -> dict[str, Any]:
-    """Run the 1-D OpenFOAM Couette on meshes ``ns``; the errors against the BVP."""
+    """Run the 1-D OpenFOAM Couette on meshes ``ns``; the errors against the BVP.
+
+    twoPhaseEulerFoam has no momentum predictor: each pressure corrector is one Jacobi
+    sweep of the viscous term, and a steady state needs ~N² sweeps, so the case uses
+    nCorrectors = max(1, N // 12). Each mesh after the first starts from the steady
+    state of the previous one (grid sequencing); the steadiness (largest relative change
+    over the last 0.5 s) is recorded with the errors.
+    """
     from . import foam1d
     s = FOAM_SET
     m = bvp.material(variant, s["e"], s["mu"])
@@ -240,25 +247,31 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
     workdir = Path(workdir or REPO / "runs" / "validation" / "couette1D")
     rows = []
     prof = None
+    initial = None
     for n in ns:
         c = foam1d.CouetteCase(n=int(n), h=s["h"], U=s["U"], phi_mean=s["phi_mean"],
                                Theta_wall=Tw, e=s["e"], mu=s["mu"], variant=variant,
-                               end_time=end_time, delta_t=delta_t, write_interval=1.0,
-                               theta_pressure_gradient=theta_pressure_gradient)
+                               end_time=end_time, delta_t=delta_t, write_interval=0.5,
+                               theta_pressure_gradient=theta_pressure_gradient,
+                               n_correctors=max(1, int(n) // 12))
         if prof is None:
             prof = bvp.couette(m, s["h"], s["U"], s["phi_mean"], Theta_wall=Tw,
                                balance=c.balance, tol=1e-10)
         case = workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}_n{n}"
         t0 = time.monotonic()
-        foam1d.write_case(case, c)
+        foam1d.write_case(case, c, initial)
         wall = foam1d.run_case(case)
         st = foam1d.read_state(case)
-        rows.append({"n": int(n), "err": foam1d.compare(st, prof, s["h"]),
+        zc = (np.arange(int(n)) + 0.5) * s["h"] / int(n)
+        initial = {"z": zc, "u": st["u"], "Theta": st["Theta"], "phi": st["phi"]}
+        rows.append({"n": int(n), "n_correctors": c.n_correctors,
+                     "err": foam1d.compare(st, prof, s["h"]),
                      "steadiness": foam1d.steadiness(case), "wall_s": round(wall, 1),
+                     "cpu_s": foam1d.execution_time(case),
                      "gas": foam1d.gas_terms(st, prof, 1e-3), "time": st["time"]})
         if progress:
-            print(f"couette1D {variant} n={n}: {rows[-1]['err']} "
-                  f"({time.monotonic() - t0:.0f} s)", flush=True)
+            print(f"couette1D {variant} n={n}: {rows[-1]['err']} steadiness "
+                  f"{rows[-1]['steadiness']:.1e} ({time.monotonic() - t0:.0f} s)", flush=True)
     for q in ("u", "Theta", "phi"):
         orders = foam1d.convergence([r["err"][q] for r in rows], [r["n"] for r in rows])
         for r, o in zip(rows, orders):
@@ -266,7 +279,9 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
     return {"label": f"{variant}, ThetaPressureGradient {'on' if theta_pressure_gradient else 'off'}"
                      f" (BVP balance '{'p' if theta_pressure_gradient and variant != 'stock' else 'phi'}')",
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
-            "Theta_wall": Tw, "set": s, "end_time": end_time, "delta_t": delta_t, "rows": rows}
+            "Theta_wall": Tw, "set": s, "end_time": end_time, "delta_t": delta_t,
+            "initial": "homogeneous state on the first mesh, then the previous mesh's steady state",
+            "rows": rows}
 
 
 def load_convergence(path: Path = CONVERGENCE) -> dict[str, Any]:
@@ -327,13 +342,15 @@ def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> l
 
 def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR,
         foam: bool = True) -> list[Record]:
-    """The OpenFOAM verification series (a few minutes on 2 cores), then :func:`report`.
+    """The OpenFOAM verification series (paper N = 25…400, stock N = 25…200: ~15 min on
+    two loaded cores), then :func:`report`.
 
     The DEM Couette campaign is run by ``mkt dem`` (dem_calibration/campaigns); this
     uses whatever results it has committed.
     """
     if foam:
-        series = [verify_foam(progress=progress)]
+        series = [verify_foam(variant="paper", progress=progress),
+                  verify_foam(ns=(25, 50, 100, 200), variant="stock", progress=progress)]
         save_convergence(series)
     return report(figures=figures)
 

@@ -76,6 +76,9 @@ class CouetteCase:
     delta_t: float = 2e-3
     write_interval: float = 1.0
     theta_pressure_gradient: bool = True
+    n_correctors: int = 1
+    """PIMPLE nCorrectors: twoPhaseEulerFoam has no momentum predictor, so each
+    corrector is one Jacobi sweep of the (implicit-in-name) viscous term."""
 
     @property
     def balance(self) -> str:
@@ -168,8 +171,18 @@ def _scalar(path: Path, dims: str, internal: str, walls: str) -> None:
            "volScalarField")
 
 
-def write_case(case: Path, c: CouetteCase) -> None:
-    """Write the case folder ``case`` (removed first if it exists)."""
+def _nonuniform(v: np.ndarray) -> str:
+    return f"nonuniform List<scalar> {v.size}\n(\n" + "\n".join(repr(float(x)) for x in v) + "\n)"
+
+
+def write_case(case: Path, c: CouetteCase, initial: dict[str, np.ndarray] | None = None) -> None:
+    """Write the case folder ``case`` (removed first if it exists).
+
+    Initial state: φ̄ uniform, the linear velocity profile, Θ the homogeneous steady
+    value; or ``initial`` = {"z", "u", "Theta", "phi"} (e.g. the steady state of a
+    coarser mesh: grid sequencing), interpolated linearly to the cell centres. The
+    particle velocity of ``initial`` is given to both phases.
+    """
     c.check()
     mat = bvp.material(c.variant, c.e, c.mu)
     if case.exists():
@@ -238,13 +251,13 @@ solvers
 PIMPLE
 {
     nOuterCorrectors 1;
-    nCorrectors      1;
+    nCorrectors      NCORRECTORS;
     nNonOrthogonalCorrectors 0;
     pRefCell        0;
     pRefValue       1e5;
 }
 relaxationFactors { equations { ".*" 1; } }
-""")
+""".replace("NCORRECTORS", str(c.n_correctors)))
     dz = c.h / c.n
     w = dz   # width of the single cell in x and y (any value: 1-D)
     _write(case / "system" / "blockMeshDict", f"""\
@@ -268,13 +281,23 @@ boundary
     ulin = -c.U + 2.0 * c.U * zc / c.h
     hom = bvp.couette_homogeneous(mat, c.h, c.U, c.phi_mean)
     T0 = float(hom.Theta[0])
+    phi0: str = f"uniform {c.phi_mean!r}"
+    alpha0: str = f"uniform {1.0 - c.phi_mean!r}"
+    theta0: str = f"uniform {T0!r}"
+    if initial is not None:
+        zi = np.asarray(initial["z"], dtype=float)
+        ulin = np.interp(zc, zi, initial["u"])
+        ph = np.interp(zc, zi, initial["phi"])
+        ph *= c.phi_mean / ph.mean()       # the gap's exact solids inventory
+        phi0, alpha0 = _nonuniform(ph), _nonuniform(1.0 - ph)
+        theta0 = _nonuniform(np.interp(zc, zi, initial["Theta"]))
     zg = "    \"(bottom|top)\" { type zeroGradient; }\n"
     zero = case / "0"
-    _scalar(zero / "alpha.particles", "[0 0 0 0 0 0 0]", f"uniform {c.phi_mean!r}", zg)
-    _scalar(zero / "alpha.air", "[0 0 0 0 0 0 0]", f"uniform {1.0 - c.phi_mean!r}", zg)
+    _scalar(zero / "alpha.particles", "[0 0 0 0 0 0 0]", phi0, zg)
+    _scalar(zero / "alpha.air", "[0 0 0 0 0 0 0]", alpha0, zg)
     tw = (zg if c.Theta_wall is None else
           f"    \"(bottom|top)\" {{ type fixedValue; value uniform {c.Theta_wall!r}; }}\n")
-    _scalar(zero / "Theta.particles", "[0 2 -2 0 0 0 0]", f"uniform {T0!r}", tw)
+    _scalar(zero / "Theta.particles", "[0 2 -2 0 0 0 0]", theta0, tw)
     for ph in ("particles", "air"):
         _scalar(zero / f"T.{ph}", "[0 0 0 1 0 0 0]", "uniform 300", zg)
         calc = "    \"(bottom|top)\" { type calculated; value uniform 0; }\n"
@@ -319,9 +342,6 @@ def run_case(case: Path, nice: int = 10) -> float:
     return time.perf_counter() - t0
 
 
-_NUM = r"[-+0-9.eEinfINFnaN]+"
-
-
 def read_field(path: Path) -> np.ndarray:
     """Internal field of an ascii OpenFOAM field file (scalar → (n,), vector → (n, 3))."""
     text = path.read_text()
@@ -334,8 +354,11 @@ def read_field(path: Path) -> np.ndarray:
         return v
     kind, n = m.group(1), int(m.group(2))
     body = text[m.end():]
-    vals = np.array([float(x) for x in re.findall(_NUM, body[:body.index("\n)")])])
-    return vals.reshape(n, 3) if kind == "vector" else vals[:n]
+    if kind == "scalar":   # short lists are written on one line: n(a b c)
+        vals = np.array([float(x) for x in body[:body.index(")")].split()])
+        return vals
+    vecs = re.findall(r"\(([^()]*)\)", body)[:n]
+    return np.array([[float(x) for x in v.split()] for v in vecs])
 
 
 def times(case: Path) -> list[str]:
@@ -399,6 +422,16 @@ def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, d: float = 1e-3) 
     return {"drag_force_over_stress_gradient": float(np.max(K * slip) / (tau / h)),
             "drag_damping_over_dissipation": float(np.max(3 * K * state["Theta"] / Gamma)),
             "max_slip_m_per_s": float(np.max(slip)), "K_max": float(np.max(K))}
+
+
+def execution_time(case: Path) -> float | None:
+    """The solver's last reported ExecutionTime (CPU s) in log.twoPhaseEulerFoam."""
+    try:
+        text = (case / "log.twoPhaseEulerFoam").read_text(errors="replace")
+    except OSError:
+        return None
+    m = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", text)
+    return float(m[-1]) if m else None
 
 
 def convergence(errors: list[float], ns: list[int]) -> list[float | None]:
