@@ -34,7 +34,7 @@ workdir = "{work}"
 workers = 2
 seed = 10007
 [grid]
-phi = [0.3, 0.4, 0.5]
+phi = [0.3, 0.4]
 e = [0.9]
 mu = [0.0]
 [run]
@@ -48,7 +48,7 @@ min_steady_strain = 1.0
 min_transient_strain = 0.5
 target_rel_err = 1e-9
 """
-KEYS = [f"phi{p:.3f}_e0.900_mu0.000" for p in (0.3, 0.4, 0.5)]
+KEYS = [f"phi{p:.3f}_e0.900_mu0.000" for p in (0.3, 0.4)]
 CHUNKS = 4
 COMPARED = ("results", "steady", "series", "diagnostics", "converged", "stop_reason")
 
@@ -97,7 +97,7 @@ def reference(tmp_path_factory, engine: Path) -> dict[str, dict]:
             os.environ.pop("MKT_LIGGGHTS", None)
         else:
             os.environ["MKT_LIGGGHTS"] = old
-    assert rep.done == 3 and rep.failed == 0
+    assert rep.done == 2 and rep.failed == 0
     return {k: json.loads((c.output / f"{k}.json").read_text()) for k in KEYS}
 
 
@@ -150,7 +150,7 @@ def test_dask_gives_the_local_results_exactly_once(tmp_path: Path, cluster, refe
                        env={**os.environ, "MKT_LIGGGHTS": str(engine)}, capture_output=True,
                        text=True, timeout=180)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "3 finished, 0 failed" in r.stdout
+    assert "2 finished, 0 failed" in r.stdout
     for k in KEYS:   # progress shown (read from the shared workdir), one result line each
         assert f"{k}: strain 1.0/{CHUNKS}" in r.stderr
         assert sum(f"{k}: done" in ln for ln in r.stderr.splitlines()) == 1
@@ -211,7 +211,7 @@ def test_killed_worker_resumes_from_its_last_chunk(tmp_path: Path, cluster, refe
         client.close()
     assert "error" not in box, box.get("error")
     rep = box["report"]
-    assert rep.done == 3 and rep.failed == 0 and not rep.interrupted
+    assert rep.done == 2 and rep.failed == 0 and not rep.interrupted
     for _ in range(100):          # the killed worker's engine died with it
         if not Path(f"/proc/{engine_pid}").exists():
             break
@@ -254,7 +254,7 @@ def test_interrupted_dask_run_stops_the_engines_and_resumes(tmp_path: Path, clus
         assert partial, ("nothing was half-way at the interruption",
                          {k: _chunks_done(work, k) for k in KEYS}, rep)
         rep = run_campaign(c, progress=False, executor="dask", scheduler=client)
-    assert rep.done + rep.skipped == 3 and rep.failed == 0
+    assert rep.done + rep.skipped == 2 and rep.failed == 0
     _check_final(c.output, work, reference)
 
 

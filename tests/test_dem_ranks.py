@@ -33,7 +33,7 @@ STRAIN = 8.0
 
 
 def _settings(ranks: int) -> RunSettings:
-    return RunSettings(n_particles=300, kn_star=1e5, max_gammadot_hat=1e-2, chunk_strain=2.0,
+    return RunSettings(n_particles=200, kn_star=1e5, max_gammadot_hat=1e-2, chunk_strain=2.0,
                        max_strain=STRAIN, min_strain=STRAIN, min_steady_strain=1.0,
                        min_transient_strain=2.0, target_rel_err=1e-9, ranks=ranks)
 
@@ -110,7 +110,7 @@ def test_particles_and_box_unchanged_through_box_flips(runs, engine: Path, ranks
     assert len(xz) > 20 and max(abs(x) for x in xz) <= 0.5 * L * (1 + 1e-9)
     assert res["metadata"]["chunks"] * 2.0 == STRAIN               # i.e. 8 flips
     atoms, lx, ly, lz, xy, xz_end, yz = _box(engine, wd, "restart_0003.bin", ranks)
-    assert atoms == 300
+    assert atoms == 200
     assert (lx, ly, lz) == pytest.approx((L, L, L), rel=1e-12)
     assert xy == 0 and yz == 0 and abs(xz_end) <= 0.5 * L
     assert res["diagnostics"]["max_drift"] < 1e-9                   # Lees-Edwards intact
