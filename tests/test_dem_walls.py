@@ -181,6 +181,11 @@ def test_tiny_couette_walls_momentum_balance_and_resume(engine, tmp_path):
     r2 = run_flow(case, fs, 10007, wd, engine=engine)
     assert r2["metadata"]["chunks"] == 3
     assert r2["global"]["tau_wall"]["mean"] == pytest.approx(g["tau_wall"]["mean"], rel=1e-12)
+    # the result recomputed from the kept chunks is the same
+    from mkt.dem.flows import reanalyse_flow
+    r3 = reanalyse_flow(case, fs, 10007, wd, previous=r)
+    assert r3["profiles"]["T"]["mean"] == r["profiles"]["T"]["mean"]
+    assert r3["stop_reason"] == r["stop_reason"]
     # another seed in the same workdir is refused
     with pytest.raises(ValueError, match="seed"):
         run_flow(case, fs, 10009, wd, engine=engine)

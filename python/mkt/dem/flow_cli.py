@@ -1,7 +1,8 @@
 """``mkt dem flow``: the wall-bounded DEM flows (Couette, inclined chute); see docs/dem.md.
 
-``mkt dem flow run NAME`` runs (or resumes) a campaign of mkt.dem.flows, ``status`` shows
-what is done, ``check`` validates a campaign file and prints its cases and their cost
+``mkt dem flow run NAME`` runs (or resumes) a campaign of mkt.dem.flows (``--extend``:
+continue budget-spent cases after max_time was raised), ``status`` shows what is done,
+``reanalyse`` recomputes finished results from the kept chunks, ``check`` validates a campaign file and prints its cases and their cost
 parameters, ``hstop`` prints h_stop(theta) bracketed by the finished chute runs.
 """
 from __future__ import annotations
@@ -20,7 +21,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if args.nice:
         os.nice(args.nice)
     try:
-        n = run_flow_campaign(c, retry_failed=args.retry_failed)
+        n = run_flow_campaign(c, retry_failed=args.retry_failed, extend=args.extend)
     except CampaignLocked as exc:
         raise Locked(f"mkt dem flow run: {exc}") from None
     print(f"campaign {c.name}: {n['done']} finished, {n['failed']} failed, {n['skipped']} "
@@ -29,6 +30,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print("interrupted: run the same command again to resume", file=sys.stderr)
         return 130
     return 1 if n["failed"] else 0
+
+
+def _cmd_reanalyse(args: argparse.Namespace) -> int:
+    from .flows import load_flow_campaign, reanalyse_flow_campaign
+
+    c = load_flow_campaign(args.campaign)
+    n = reanalyse_flow_campaign(c)
+    print(f"campaign {c.name}: {n} finished case(s) reanalysed from their chunks")
+    return 0
 
 
 def _cmd_status(args: argparse.Namespace) -> int:
@@ -84,7 +94,13 @@ def add_flow_subparser(sub) -> None:
     q.add_argument("campaign", help="campaign file, or its name in dem_calibration/campaigns/")
     q.add_argument("--nice", type=int, default=0, help="raise the niceness by this much")
     q.add_argument("--retry-failed", action="store_true", help="run failed cases again")
+    q.add_argument("--extend", action="store_true",
+                   help="continue the cases that spent their time budget, if the campaign's "
+                        "max_time was raised")
     q.set_defaults(func=_cmd_run)
+    q = fs.add_parser("reanalyse", help="recompute finished results from the kept chunks")
+    q.add_argument("campaign")
+    q.set_defaults(func=_cmd_reanalyse)
     q = fs.add_parser("status", help="done / failed / pending cases")
     q.add_argument("campaign")
     q.set_defaults(func=_cmd_status)

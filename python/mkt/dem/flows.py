@@ -143,8 +143,9 @@ class FlowSettings:
     velocity_noise:  initial velocity fluctuation per component [gref d resp. sqrt(g d)]
     stop_speed:      chute: r.m.s. speed below which the layer counts as stopped [sqrt(g d)]
     max_froude:      chute: u_mean/sqrt(g h) above which it counts as accelerating (run ends)
-    trend_limit:     chute: relative change of u_mean between the two halves of the
-                     averaging window above which a flow is not steady
+    trend_limit, trend_time: a flow is not steady if u_mean (chute) or the wall shear
+                     stress (Couette) changes by more than trend_limit of itself per
+                     trend_time (rate from the means of the two halves of the window)
     skin_fraction, thermo_time, ranks: neighbour skin/d, engine log interval, MPI ranks
     """
 
@@ -170,6 +171,7 @@ class FlowSettings:
     stop_speed: float = 1.0e-3
     max_froude: float = 5.0
     trend_limit: float = 0.05
+    trend_time: float = 100.0
     skin_fraction: float = 0.2
     thermo_time: float = 5.0
     ranks: int = 1
@@ -191,7 +193,7 @@ class FlowSettings:
                self.reference_shear_rate > 0, "reference_shear_rate > 0")
         for name in ("chunk_time", "max_time", "snapshot_time", "bin_width",
                      "mser_batch_time", "thermo_time", "stop_speed", "max_froude",
-                     "trend_limit", "target_rel_err"):
+                     "trend_limit", "trend_time", "target_rel_err"):
             _check(name, getattr(self, name), getattr(self, name) > 0, f"{name} > 0")
         _check("min_time", self.min_time, 0 <= self.min_time <= self.max_time,
                "0 <= min_time <= max_time")
@@ -514,17 +516,20 @@ def analyse_window(gs: GlobalSeries, case: FlowCase, fs: FlowSettings) -> Window
     return Window(start, float(t0), settled, vals, reliable)
 
 
-def trend(u: np.ndarray) -> tuple[float, float]:
-    """Relative change of the mean between the second and the first half of u, and its
-    standard error (blocking of each half): (mean2 - mean1)/mean, se."""
+def trend(u: np.ndarray, t: np.ndarray, per: float = 1.0) -> tuple[float, float]:
+    """Relative rate of change of u over ``per`` time units, and its standard error:
+    (mean2 - mean1)/|mean| * per/(t_2 - t_1), the means (errors by blocking) and the
+    mean times t_1, t_2 of the two halves of the series."""
     h = len(u) // 2
     if h < 8:
         return math.nan, math.nan
     b1, b2 = blocking(u[:h]), blocking(u[h:])
     m = 0.5 * (b1.mean + b2.mean)
-    if m == 0:
+    dt = float(np.mean(t[h:]) - np.mean(t[:h]))
+    if m == 0 or dt <= 0:
         return math.nan, math.nan
-    return (b2.mean - b1.mean) / abs(m), math.hypot(b1.sem, b2.sem) / abs(m)
+    f = per / dt / abs(m)
+    return (b2.mean - b1.mean) * f, math.hypot(b1.sem, b2.sem) * f
 
 
 def classify(gs: GlobalSeries, win: Window | None, case: FlowCase, fs: FlowSettings
@@ -533,7 +538,8 @@ def classify(gs: GlobalSeries, win: Window | None, case: FlowCase, fs: FlowSetti
 
     chute: "stopped" if the r.m.s. speed of the last record is below stop_speed;
     "accelerating" if u_mean/sqrt(g h) exceeds max_froude, or if u_mean grows by more
-    than trend_limit (and 3 SE) between the halves of the averaging window;
+    than trend_limit of itself per trend_time (and by more than 3 SE) over the
+    averaging window;
     "decelerating" likewise for a decrease; otherwise "steady".
     Couette: "steady" or "unsteady" by the same trend test on the wall shear stress.
     """
@@ -547,7 +553,7 @@ def classify(gs: GlobalSeries, win: Window | None, case: FlowCase, fs: FlowSetti
     else:
         series = 0.5 * (gs.tau_b + gs.tau_t)
     start = win.start if win is not None else len(gs) // 2
-    r, se = trend(series[start:])
+    r, se = trend(series[start:], gs.time[start:], fs.trend_time)
     if not math.isfinite(r):
         return "transient", r, se
     if abs(r) > fs.trend_limit and abs(r) > 3.0 * se:
@@ -707,7 +713,7 @@ def _finished(case: FlowCase, fs: FlowSettings, gs: GlobalSeries, win: Window | 
         return True, "stopped"
     if case.kind == "chute" and state == "accelerating" and not math.isfinite(r):
         return True, f"accelerating (u_mean/sqrt(g h) > {fs.max_froude:g})"
-    if total >= fs.max_time - 1e-9:
+    if total >= fs.max_time - 0.5 * FlowSetup.derive(case, fs).time_per_chunk - 1e-9:
         return True, "time budget spent"
     if win is None or not win.settled or not win.reliable or state != "steady":
         return False, ""
@@ -835,6 +841,34 @@ def wall_velocity_error(snaps: list[np.ndarray], wall_speed: float) -> float:
     return err / max(wall_speed, 1.0)
 
 
+def reanalyse_flow(case: FlowCase, fs: FlowSettings, seed: int, workdir: Path, *,
+                   campaign: str = "", previous: dict[str, Any] | None = None
+                   ) -> dict[str, Any]:
+    """The result of a finished case recomputed from the chunks kept in its workdir
+    (no engine run); the stop reason of ``previous`` is kept.  ValueError if the
+    workdir holds no run of this case."""
+    su = FlowSetup.derive(case, fs)
+    pf = workdir / "progress.json"
+    if not pf.exists():
+        raise ValueError(f"no progress.json in {workdir}: nothing to reanalyse")
+    prog = read_json(pf)
+    if prog.get("trajectory") != _identity(fs) or prog.get("seed") != seed:
+        raise ValueError(f"{workdir} holds a run with other settings or seed")
+    recs, steps, sums = _load_chunks(workdir, prog["chunks_done"], su.edges)
+    if not recs:
+        raise ValueError(f"{workdir}: no completed chunk")
+    gs = global_series(np.vstack(recs), fs, su)
+    win = analyse_window(gs, case, fs)
+    engine = Path((previous or {}).get("metadata", {}).get("engine") or _engine.find_engine())
+    reason = (previous or {}).get("stop_reason") or _finished(
+        case, fs, gs, win, prog["chunks_done"] * su.time_per_chunk)[1]
+    res = _flow_done(case, fs, su, seed, campaign, engine, prog, gs, win, steps, sums, reason)
+    if previous and "metadata" in previous:
+        res["metadata"]["finished"] = previous["metadata"].get("finished")
+        res["metadata"]["reanalysed"] = _now()
+    return res
+
+
 def _check_flow_chunk(f: dict[str, Path], su: FlowSetup, n_atoms: int | None) -> np.ndarray:
     out = f["out"].read_text(errors="replace") if f["out"].exists() else ""
     err = [ln for ln in out.splitlines() if ln.startswith("ERROR")]
@@ -943,6 +977,10 @@ def _flow_done(case, fs, su, seed, campaign, engine, prog, gs, win, steps, sums,
             derived["froude_sem"] = u["sem"] / math.sqrt(case.h * math.cos(th))
             derived["froude_definition"] = "u_mean / sqrt(g cos(theta) h_count)"
         derived["weight_pressure"] = su.n_flow * su.mass * math.cos(th) / (fs.lx * fs.ly)
+        mb = vals.get("mu_base")
+        if mb is not None:  # M du/dt = M g sin(theta) - tau_b A and p_b A = M g cos(theta)
+            derived["acceleration_from_base"] = math.sin(th) - math.cos(th) * mb["mean"]
+            derived["acceleration_from_base_sem"] = math.cos(th) * mb["sem"]
     else:
         derived["wall_speed"] = su.wall_speed
         derived["mean_shear_rate"] = 2.0 * su.wall_speed / case.H
@@ -950,7 +988,9 @@ def _flow_done(case, fs, su, seed, campaign, engine, prog, gs, win, steps, sums,
         "schema": FLOW_SCHEMA, "status": "done", "campaign": campaign, "key": case.key,
         "kind": case.kind, "case": case.to_dict(), "state": state,
         "trend": {"relative": r, "sem": se, "quantity": "u_mean" if case.kind == "chute"
-                  else "tau_wall", "limit": fs.trend_limit},
+                  else "tau_wall", "limit": fs.trend_limit, "per_time": fs.trend_time,
+                  "definition": "relative change per per_time from the means of the two "
+                                "halves of the averaging window"},
         "converged": reason == "target reached", "stop_reason": reason,
         "global": vals, "derived": derived, "profiles": prof,
         "steady": {"start_time": start_time, "settled": settled,
@@ -1142,10 +1182,43 @@ def _one_line(d: dict[str, Any]) -> str:
             f"{d['metadata']['wall_time_s']:.0f} s")
 
 
-def run_flow_campaign(c: FlowCampaign, *, retry_failed: bool = False,
+def _extendable(c: FlowCampaign, case: FlowCase) -> bool:
+    """Done because its time budget was spent, and the campaign's budget is now larger."""
+    try:
+        d = read_json(c.result_path(case))
+    except (OSError, ValueError):
+        return False
+    if d.get("status") != "done" or d.get("stop_reason") != "time budget spent":
+        return False
+    chunk = FlowSetup.derive(case, c.settings).time_per_chunk
+    return d["steady"]["total_time"] < c.settings.max_time - 0.5 * chunk - 1e-9
+
+
+def reanalyse_flow_campaign(c: FlowCampaign) -> int:
+    """Recompute every finished case's result from its kept chunks; returns the count."""
+    from .campaign import _Lock
+    n = 0
+    with _Lock(c):
+        for case in c.cases:
+            rp = c.result_path(case)
+            if not rp.exists():
+                continue
+            old = read_json(rp)
+            if old.get("status") != "done":
+                continue
+            atomic_write_json(rp, reanalyse_flow(case, c.settings, c.seed_for(case),
+                                                 c.case_workdir(case), campaign=c.name,
+                                                 previous=old))
+            n += 1
+    return n
+
+
+def run_flow_campaign(c: FlowCampaign, *, retry_failed: bool = False, extend: bool = False,
                       stop: threading.Event | None = None, log=None) -> dict[str, int]:
     """Run every pending case of c, one after the other (resumable; one runner per
-    campaign, file lock).  Results are written atomically as each case finishes."""
+    campaign, file lock).  Results are written atomically as each case finishes.
+    extend: also continue the cases that spent their time budget when the campaign's
+    max_time has since been raised (from their kept chunks)."""
     import sys
 
     from .campaign import (CampaignLocked, _install_signal_handlers, _Lock,  # noqa: F401
@@ -1163,7 +1236,8 @@ def run_flow_campaign(c: FlowCampaign, *, retry_failed: bool = False,
         old = _install_signal_handlers(stop)
         try:
             for case, st, _ in flow_status(c):
-                if st == "done" or (st == "failed" and not retry_failed):
+                if ((st == "done" and not (extend and _extendable(c, case)))
+                        or (st == "failed" and not retry_failed)):
                     counts["skipped"] += 1
                     continue
                 if stop.is_set():
