@@ -477,7 +477,9 @@ def analyse_window(gs: GlobalSeries, case: FlowCase, fs: FlowSettings) -> Window
     """Steady window (MSER, stats.steady_start) and block-averaged global means.
 
     MSER runs on the wall shear stress(es) and the kinetic energy (Couette: both walls;
-    chute: basal stress, ke and u).  None while too few records.
+    chute: basal stress, ke and u).  If the series has not settled, the window is its
+    last quarter (after min_transient_time) and settled is False.  None while too few
+    records.
     """
     n = len(gs)
     if n < 32:
@@ -493,6 +495,8 @@ def analyse_window(gs: GlobalSeries, case: FlowCase, fs: FlowSettings) -> Window
         test = {"tau_b": gs.tau_b[first:], "ke": gs.ke[first:], "u": gs.u[first:]}
     cut, settled = steady_start(test, batch)
     start = first + cut
+    if not settled:  # no steady state found: the last quarter, flagged as not settled
+        start = max(first, n - (n - first) // 4)
     if n - start < 32:
         return None
     sl = slice(start, None)
@@ -542,6 +546,7 @@ def classify(gs: GlobalSeries, win: Window | None, case: FlowCase, fs: FlowSetti
     averaging window;
     "decelerating" likewise for a decrease; otherwise "steady".
     Couette: "steady" or "unsteady" by the same trend test on the wall shear stress.
+    Without a significant trend but with no settled MSER window: "not settled".
     """
     if case.kind == "chute":
         speed = math.sqrt(2.0 * gs.ke[-1] / (math.pi / 6.0))
@@ -560,6 +565,8 @@ def classify(gs: GlobalSeries, win: Window | None, case: FlowCase, fs: FlowSetti
         if case.kind == "couette":
             return "unsteady", r, se
         return ("accelerating" if r > 0 else "decelerating"), r, se
+    if win is None or not win.settled:
+        return "not settled", r, se
     return "steady", r, se
 
 
