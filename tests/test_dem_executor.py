@@ -13,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -152,7 +153,7 @@ def test_dask_gives_the_local_results_exactly_once(tmp_path: Path, cluster, refe
     assert r.returncode == 0, r.stdout + r.stderr
     assert "2 finished, 0 failed" in r.stdout
     for k in KEYS:   # progress shown (read from the shared workdir), one result line each
-        assert f"{k}: strain 1.0/{CHUNKS}" in r.stderr
+        assert re.search(rf"{k}: strain \d\.\d/{CHUNKS} \(dask\)", r.stderr), r.stderr
         assert sum(f"{k}: done" in ln for ln in r.stderr.splitlines()) == 1
     _check_final(tmp_path / "dask" / "out", tmp_path / "dask" / "work", reference)
 

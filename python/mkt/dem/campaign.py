@@ -34,6 +34,7 @@ import os
 import signal
 import sys
 import threading
+import time
 import tomllib
 import zlib
 from dataclasses import dataclass, field
@@ -49,6 +50,7 @@ DEM_DIR = REPO_ROOT / "dem_calibration"
 CAMPAIGN_DIR = DEM_DIR / "campaigns"
 TOP_KEYS = {"name", "description", "output", "workdir", "workers", "seed", "grid", "run"}
 GRID_KEYS = {"phi", "e", "mu"}
+PROGRESS_POLL = 2.0  # s between reads of the progress files of remote (Dask) points
 
 
 @dataclass
@@ -377,6 +379,7 @@ def run_campaign(c: Campaign, *, workers: int | None = None, retry_failed: bool 
                            connect_timeout=(DEFAULT_CONNECT_TIMEOUT if connect_timeout is None
                                             else connect_timeout))
         seen_chunks: dict[str, int] = {}
+        next_poll = 0.0
 
         def poll_progress(keys: list[StatePoint]) -> None:
             """Remote tasks: progress from the progress.json files in the shared workdir."""
@@ -428,8 +431,9 @@ def run_campaign(c: Campaign, *, workers: int | None = None, retry_failed: bool 
                     if not progress:
                         print(f"{_stamp()} {sp.key}: {_one_line(res)}", file=sys.stderr,
                               flush=True)
-                if not ex.reports_progress:
+                if not ex.reports_progress and time.monotonic() >= next_poll:
                     poll_progress(list(futs.values()))
+                    next_poll = time.monotonic() + PROGRESS_POLL
                 if stop.is_set():
                     report.interrupted = True
                     if ex.interrupt(list(futs)):  # remote tasks: cancelled, not awaited

@@ -279,11 +279,23 @@ class DaskExecutor:
             time.sleep(0.02)
 
     def result(self, handle) -> dict[str, Any]:
+        """The task's record; PointInterrupted if it was stopped or cancelled (the point
+        stays pending), TaskLost if it failed outside point_task (workers lost, mkt
+        missing on a worker, ...): recorded as failed."""
+        import asyncio
+        import concurrent.futures
+
         from distributed import KilledWorker
         try:
             return handle.result()
+        except PointInterrupted:
+            raise
+        except (asyncio.CancelledError, concurrent.futures.CancelledError):
+            raise PointInterrupted(str(handle.key)) from None  # scheduler lost, cancelled
         except KilledWorker as exc:  # the point's task took down several workers
-            raise TaskLost(str(exc)) from None
+            raise TaskLost(f"KilledWorker: {exc}") from None
+        except Exception as exc:
+            raise TaskLost(f"{type(exc).__name__}: {exc}") from None
 
     def interrupt(self, handles: list) -> bool:
         """Cancel the tasks (their engines stop within ~1 s, chunks kept); True: done."""
