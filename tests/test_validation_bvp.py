@@ -158,3 +158,64 @@ def test_gamma_dot_inversion(paper):
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def _profile_json(z, **fields):
+    return {k: {"mean": [float(x) for x in v], "sem": [0.01 * abs(float(x)) for x in v]}
+            for k, v in fields.items()} | {"z": [float(x) for x in z]}
+
+
+def test_couette_records_read_dem(tmp_path):
+    """A synthetic DEM file holding the paper model's own homogeneous state gives zero
+    error for 'paper' and the local variant; a perturbed T shows up (negative control)."""
+    import json
+    from mkt.validation import couette
+    st = {"H": 20.0, "phi": 0.4, "e": E, "mu": MU}
+    m = bvp.material("paper", E, MU, d=1.0, rho_s=1.0)
+    hom = bvp.couette_homogeneous(m, 20.0, 10.0, 0.4)
+    z = np.arange(0.5, 20.0, 1.0)
+    one = np.ones_like(z)
+    T = float(hom.Theta[0])
+    prof = _profile_json(z, phi=0.4 * one, ux=-10.0 + z, T=T * one, p=float(hom.p[0]) * one,
+                         tau=float(hom.tau[0]) * one, tau_over_p=float(hom.tau[0] / hom.p[0]) * one)
+    res = {"kind": "couette", "status": "done", "case": {"kind": "couette", **st},
+           "profiles": prof}
+    (tmp_path / "a.json").write_text(json.dumps(res))
+    (tmp_path / "campaign_x.json").write_text(json.dumps({"name": "x"}))   # not a result
+    recs = couette.records(couette.load_dem(tmp_path), models=("paper",))
+    by = {(r.model, r.quantity): r for r in recs}
+    for q in ("T_core", "p_core", "tau_core", "tau_over_p_core", "phi_core", "gamma_dot_core"):
+        assert abs(by[("paper", q)].rel_error) < 1e-6, q
+    assert abs(by[("paper-local", "T_core")].rel_error) < 1e-6
+    prof["T"]["mean"] = [1.1 * T] * len(z)
+    (tmp_path / "a.json").write_text(json.dumps(res))
+    recs = couette.records(couette.load_dem(tmp_path), models=("paper",))
+    r = [r for r in recs if r.model == "paper" and r.quantity == "T_core"][0]
+    assert r.rel_error == pytest.approx(1 / 1.1 - 1, rel=1e-6)
+    assert "no DEM data" in couette.summary(couette.records([]))
+
+
+def test_chute_records_read_dem(tmp_path):
+    """Chute: a DEM file with the paper model's Bagnold layer (same weight) gives zero error."""
+    import json
+    from mkt.validation import chute
+    th, h = 25.0, 20.0
+    m = bvp.material("paper", E, MU, d=1.0, rho_s=1.0)
+    loc = bvp.chute_local(m, h, th, g=1.0)
+    weight = float(loc.p[0])
+    zc = np.arange(0.5, h, 1.0)
+    prof = _profile_json(zc + 1.0, phi=np.interp(zc, loc.z, loc.phi), ux=np.interp(zc, loc.z, loc.u),
+                         T=np.interp(zc, loc.z, loc.Theta))
+    res = {"kind": "chute", "status": "done", "state": "steady",
+           "case": {"kind": "chute", "theta": th, "h": h, "e": E, "mu": MU},
+           "global": {"u": {"mean": loc.mean_u, "sem": 0.0}},
+           "derived": {"weight_pressure": weight, "thickness": h,
+                       "froude": loc.mean_u / math.sqrt(math.cos(math.radians(th)) * h)},
+           "profiles": prof}
+    (tmp_path / "c.json").write_text(json.dumps(res))
+    recs = chute.records(chute.load_dem(tmp_path), models=("paper", "stock"))
+    by = {(r.model, r.quantity): r for r in recs}
+    for q in ("u_mean", "froude", "phi_core"):
+        assert abs(by[("paper", q)].rel_error) < 1e-6, q
+    assert abs(by[("paper", "T_core")].rel_error) < 5e-3     # bin centres vs the core mean
+    assert by[("paper", "flows")].prediction == 1.0 and by[("stock", "flows")].prediction == 0.0
