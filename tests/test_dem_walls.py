@@ -8,8 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mkt.dem.flows import (FlowCase, FlowSettings, FlowSetup, load_flow_campaign,
-                           read_wall_dump, run_flow, wall_velocity_error)
+from mkt.dem.flowcampaign import load_flow_campaign
+from mkt.dem.flows import FlowCase, FlowSettings, FlowSetup, reanalyse_flow, run_flow
+from mkt.dem.flowstats import bin_dump, h_stop_brackets, profiles, read_wall_dump, wall_velocity_error
 from mkt.dem.walls import fill, floor_layer, rough_wall, sphere_volume_below
 
 
@@ -41,7 +42,6 @@ def test_binned_profiles_recover_a_known_shear_flow(tmp_path):
     """Synthetic snapshots: u_x = G z, Gaussian fluctuations of variance T0 per component,
     uniform positions, a contact stress of known mean: the profiles return G z, T0 (not
     T0 + (G dz)^2/36: the shear across a bin is not temperature), phi and P."""
-    from mkt.dem.flows import bin_dump, profiles
     rng = np.random.default_rng(11)
     G, T0, n, nsnap = 2.0, 0.05, 4000, 40
     snaps = []
@@ -182,7 +182,6 @@ def test_tiny_couette_walls_momentum_balance_and_resume(engine, tmp_path):
     assert r2["metadata"]["chunks"] == 3
     assert r2["global"]["tau_wall"]["mean"] == pytest.approx(g["tau_wall"]["mean"], rel=1e-12)
     # the result recomputed from the kept chunks is the same
-    from mkt.dem.flows import reanalyse_flow
     r3 = reanalyse_flow(case, fs, 10007, wd, previous=r)
     assert r3["profiles"]["T"]["mean"] == r["profiles"]["T"]["mean"]
     assert r3["stop_reason"] == r["stop_reason"]
@@ -214,8 +213,6 @@ def test_tiny_chute_below_the_friction_angle_stops_with_basal_tau_over_p_tan_the
 
 
 def test_h_stop_is_bracketed_by_the_largest_stopped_and_smallest_flowing_depth():
-    from mkt.dem.flows import h_stop_brackets
-
     def res(theta, h, state):
         return {"status": "done", "kind": "chute", "state": state,
                 "case": {"kind": "chute", "e": 0.9, "mu": 0.5, "theta": theta, "h": h}}
@@ -228,3 +225,17 @@ def test_h_stop_is_bracketed_by_the_largest_stopped_and_smallest_flowing_depth()
     assert by[24]["h_stop"] is None and by[24]["h_flowing"] == 10
     # a decelerating run neither stopped nor flows steadily: it brackets nothing
     assert by[26]["h_stopped"] is None and by[26]["h_flowing"] is None
+
+
+def test_cli_refuses_a_bad_campaign_with_exit_status_2(tmp_path, capsys):
+    from mkt.cli import main
+    bad = tmp_path / "bad.toml"
+    bad.write_text('kind = "chute"\n[[grid]]\ntheta = [70.0]\nh = [10.0]\ne = [0.9]\n'
+                   'mu = [0.5]\n')
+    assert main(["dem", "flow", "check", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "theta = 70.0 is invalid" in err and "0 < theta < 60" in err
+    bad.write_text('kind = "couette"\n[[grid]]\nH = [20.0]\nphi = [0.3]\ne = [0.9]\n'
+                   'mu = [0.5]\n[run]\nlx = 1.0\n')
+    assert main(["dem", "flow", "check", str(bad)]) == 2
+    assert "lx = 1.0 is invalid" in capsys.readouterr().err

@@ -172,7 +172,7 @@ def _cmd_list(args: argparse.Namespace) -> int:
         try:
             import tomllib
             if "kind" in tomllib.loads(f.read_text()):
-                from .flows import load_flow_campaign  # mkt dem flow (Couette, chute)
+                from .flowcampaign import load_flow_campaign  # mkt dem flow (Couette, chute)
                 fc = load_flow_campaign(f)
                 print(f"{f.stem:24s} {len(fc.cases):3d} {fc.kind} cases (mkt dem flow)  "
                       f"{fc.description}")

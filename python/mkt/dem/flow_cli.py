@@ -15,7 +15,7 @@ import sys
 def _cmd_run(args: argparse.Namespace) -> int:
     from ..errors import Locked
     from .campaign import CampaignLocked
-    from .flows import load_flow_campaign, run_flow_campaign
+    from .flowcampaign import load_flow_campaign, run_flow_campaign
 
     c = load_flow_campaign(args.campaign)
     if args.nice:
@@ -33,7 +33,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 
 def _cmd_reanalyse(args: argparse.Namespace) -> int:
-    from .flows import load_flow_campaign, reanalyse_flow_campaign
+    from .flowcampaign import load_flow_campaign, reanalyse_flow_campaign
 
     c = load_flow_campaign(args.campaign)
     n = reanalyse_flow_campaign(c)
@@ -43,7 +43,7 @@ def _cmd_reanalyse(args: argparse.Namespace) -> int:
 
 def _cmd_status(args: argparse.Namespace) -> int:
     from .campaign import _lock_holder
-    from .flows import flow_status, load_flow_campaign
+    from .flowcampaign import flow_status, load_flow_campaign
 
     c = load_flow_campaign(args.campaign)
     rows = flow_status(c)
@@ -59,7 +59,8 @@ def _cmd_status(args: argparse.Namespace) -> int:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    from .flows import FlowSetup, load_flow_campaign
+    from .flowcampaign import load_flow_campaign
+    from .flows import FlowSetup
 
     c = load_flow_campaign(args.campaign)
     print(f"campaign {c.name}: {c.kind}, {len(c.cases)} cases, box {c.settings.lx:g} x "
@@ -73,7 +74,8 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
 
 def _cmd_hstop(args: argparse.Namespace) -> int:
-    from .flows import h_stop_brackets, load_flow_results
+    from .flowcampaign import load_flow_results
+    from .flowstats import h_stop_brackets
 
     rows = h_stop_brackets(load_flow_results(args.directory, "chute"))
     for r in rows:
