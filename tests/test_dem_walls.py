@@ -185,6 +185,15 @@ def test_tiny_couette_walls_momentum_balance_and_resume(engine, tmp_path):
     r3 = reanalyse_flow(case, fs, 10007, wd, previous=r)
     assert r3["profiles"]["T"]["mean"] == r["profiles"]["T"]["mean"]
     assert r3["stop_reason"] == r["stop_reason"]
+    # the summary table holds the same numbers
+    import csv
+    from mkt.dem.flowcampaign import write_flow_summary
+    from mkt.dem.store import atomic_write_json
+    atomic_write_json(tmp_path / "out" / f"{case.key}.json", r)
+    row = next(csv.DictReader(open(write_flow_summary(tmp_path / "out"))))
+    assert row["key"] == case.key and row["state"] == r["state"]
+    assert float(row["tau_wall"]) == pytest.approx(g["tau_wall"]["mean"], rel=1e-5)
+    assert 0.3 < float(row["phi_core"]) < 0.5
     # another seed in the same workdir is refused
     with pytest.raises(ValueError, match="seed"):
         run_flow(case, fs, 10009, wd, engine=engine)

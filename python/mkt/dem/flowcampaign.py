@@ -165,6 +165,55 @@ def _one_line(d: dict[str, Any]) -> str:
             f"{d['metadata']['wall_time_s']:.0f} s")
 
 
+SUMMARY_FIELDS = ("key", "kind", "status", "state", "stop_reason", "e", "mu", "H", "phi",
+                  "theta", "h", "tau_wall", "tau_wall_sem", "p_wall", "eta_wall",
+                  "eta_wall_sem", "u_mean", "u_mean_sem", "froude", "mu_base", "mu_base_sem",
+                  "tan_theta", "acceleration_from_base", "thickness", "phi_core", "T_core",
+                  "ux_slope_core", "total_time", "averaged_time", "N_flow", "wall_time_s",
+                  "particle_steps_per_s")
+
+
+def write_flow_summary(directory: Path) -> Path:
+    """Regenerate summary.csv in a results directory from its result files (one row per
+    case; core values from flowstats.core_values)."""
+    import csv
+    import io
+
+    from .flowstats import core_values
+    from .store import atomic_write_text
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=SUMMARY_FIELDS, lineterminator="\n",
+                       extrasaction="ignore")
+    w.writeheader()
+    for d in load_flow_results(directory, include_failed=True):
+        row: dict[str, Any] = {"key": d["key"], "kind": d["kind"], "status": d["status"],
+                               **d["case"]}
+        if d["status"] == "done":
+            g, der, md = d["global"], d["derived"], d["metadata"]
+            row.update(state=d["state"], stop_reason=d["stop_reason"],
+                       total_time=f"{d['steady']['total_time']:.2f}",
+                       averaged_time=f"{d['steady']['averaged_time']:.2f}",
+                       N_flow=md["N_flow"], wall_time_s=md["wall_time_s"],
+                       particle_steps_per_s=md["particle_steps_per_s"])
+            pairs = (("tau_wall", "tau_wall"), ("p_wall", "p_wall"), ("eta_wall", "eta_wall"),
+                     ("u_mean", "u"), ("mu_base", "mu_base"))
+            for name, q in pairs:
+                if g.get(q):
+                    row[name] = f"{g[q]['mean']:.6g}"
+                    if name + "_sem" in SUMMARY_FIELDS:
+                        row[name + "_sem"] = f"{g[q]['sem']:.3g}"
+            for q in ("froude", "tan_theta", "acceleration_from_base", "thickness"):
+                if der.get(q) is not None:
+                    row[q] = f"{der[q]:.6g}"
+            for q, v in core_values(d).items():
+                row[q] = "" if v is None else f"{v:.6g}"
+        w.writerow(row)
+    path = Path(directory) / "summary.csv"
+    atomic_write_text(path, buf.getvalue())
+    return path
+
+
 def _extendable(c: FlowCampaign, case: FlowCase) -> bool:
     """Done because its time budget was spent, and the campaign's budget is now larger."""
     try:
@@ -193,6 +242,7 @@ def reanalyse_flow_campaign(c: FlowCampaign) -> int:
                                                  c.case_workdir(case), campaign=c.name,
                                                  previous=old))
             n += 1
+        write_flow_summary(c.output)
     return n
 
 
@@ -244,6 +294,7 @@ def run_flow_campaign(c: FlowCampaign, *, retry_failed: bool = False, extend: bo
                            "log_tail": traceback.format_exc()[-4000:],
                            "metadata": {"seed": c.seed_for(case)}}
                 atomic_write_json(c.result_path(case), res)
+                write_flow_summary(c.output)
                 counts[res["status"]] += 1
                 line = _one_line(res) if res["status"] == "done" else "FAILED: " + res["error"]
                 print(f"{_stamp()} {case.key}: {line}", file=log, flush=True)

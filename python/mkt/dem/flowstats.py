@@ -396,3 +396,28 @@ def h_stop_brackets(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
         r["h_stop_halfwidth"] = 0.5 * (b - a) if ok else None
         out.append(r)
     return out
+
+
+def core_values(result: dict[str, Any]) -> dict[str, float | None]:
+    """Profile means over the core of the layer: the bins whose centres lie in the middle
+    half of the gap (Couette: d + H/4 <= z <= d + 3H/4) or of the flowing layer (chute:
+    a quarter to three quarters of the measured thickness above the base's wall plane).
+    Keys phi_core, T_core, ux_slope_core (du_x/dz by least squares over those bins)."""
+    prof, case = result["profiles"], result["case"]
+    z = np.array(prof["z"], dtype=float)
+    if result["kind"] == "couette":
+        lo, hi = 1.0 + 0.25 * case["H"], 1.0 + 0.75 * case["H"]
+    else:
+        th = result.get("derived", {}).get("thickness")
+        if th is None:
+            return {"phi_core": None, "T_core": None, "ux_slope_core": None}
+        lo, hi = 1.0 + 0.25 * th, 1.0 + 0.75 * th
+    sel = (z >= lo) & (z <= hi)
+    out: dict[str, float | None] = {}
+    for q in ("phi", "T"):
+        v = np.array([np.nan if x is None else x for x in prof[q]["mean"]], dtype=float)[sel]
+        out[q + "_core"] = float(np.nanmean(v)) if np.isfinite(v).any() else None
+    u = np.array([np.nan if x is None else x for x in prof["ux"]["mean"]], dtype=float)
+    ok = sel & np.isfinite(u)
+    out["ux_slope_core"] = float(np.polyfit(z[ok], u[ok], 1)[0]) if ok.sum() >= 2 else None
+    return out
