@@ -37,7 +37,7 @@ import uuid
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 from ..errors import Failed, ToolMissing
 from .params import RunSettings, StatePoint
@@ -122,9 +122,9 @@ def point_task(sp: StatePoint, rs: RunSettings, seed: int, workdir: Path, campai
             return failed_record(sp, rs, seed, campaign, exc)
 
 
-def _dask_point_task(sp: StatePoint, rs: RunSettings, seed: int, workdir: str,
-                     campaign: str) -> dict[str, Any]:
-    """point_task on a Dask worker; stops (PointInterrupted) when the task is cancelled."""
+def _dask_task(fn: Callable[..., Any], *args: Any) -> Any:
+    """``fn(*args, stop=event)`` on a Dask worker; the event is set (fn should then stop
+    and raise PointInterrupted) when the scheduler cancels the task."""
     stop = threading.Event()
     done = threading.Event()
     try:  # thread-local: must be read in the task's own thread
@@ -137,9 +137,14 @@ def _dask_point_task(sp: StatePoint, rs: RunSettings, seed: int, workdir: str,
         threading.Thread(target=_watch_cancel, args=(worker, key, stop, done), daemon=True,
                          name="mkt-dem-cancel-watch").start()
     try:
-        return point_task(sp, rs, seed, Path(workdir), campaign, stop=stop)
+        return fn(*args, stop=stop)
     finally:
         done.set()
+
+
+def _point_task_on_worker(sp: StatePoint, rs: RunSettings, seed: int, workdir: str,
+                          campaign: str, *, stop: threading.Event) -> dict[str, Any]:
+    return point_task(sp, rs, seed, Path(workdir), campaign, stop=stop)
 
 
 def _watch_cancel(worker: Any, key: Any, stop: threading.Event, done: threading.Event
@@ -187,8 +192,13 @@ class LocalExecutor:
 
     def submit(self, sp: StatePoint, rs: RunSettings, seed: int, workdir: Path,
                campaign: str) -> Future:
-        return self._pool.submit(point_task, sp, rs, seed, workdir, campaign,
-                                 stop=self._stop, progress=self._progress)
+        """A shear state point (point_task)."""
+        return self.submit_task(point_task, sp, rs, seed, workdir, campaign, name=sp.key)
+
+    def submit_task(self, fn: Callable[..., Any], *args: Any, name: str = "") -> Future:
+        """Any idempotent task ``fn(*args, stop=Event, progress=callback)`` (another
+        flow type's point): it must stop with PointInterrupted when ``stop`` is set."""
+        return self._pool.submit(fn, *args, stop=self._stop, progress=self._progress)
 
     def wait(self, handles: list, timeout: float) -> set:
         done, _ = wait(handles, timeout=timeout, return_when=FIRST_COMPLETED)
@@ -265,9 +275,16 @@ class DaskExecutor:
 
     def submit(self, sp: StatePoint, rs: RunSettings, seed: int, workdir: Path,
                campaign: str):
-        key = f"mkt-dem-{campaign}-{sp.key}-{uuid.uuid4().hex[:8]}"
-        return self.client.submit(_dask_point_task, sp, rs, seed, str(workdir.resolve()),
-                                  campaign, key=key, pure=False)
+        """A shear state point (point_task on a worker)."""
+        return self.submit_task(_point_task_on_worker, sp, rs, seed, str(workdir.resolve()),
+                                campaign, name=f"{campaign}-{sp.key}")
+
+    def submit_task(self, fn: Callable[..., Any], *args: Any, name: str = "task"):
+        """Any idempotent task ``fn(*args, stop=Event)`` (module-level, picklable): the
+        event is set when the task is cancelled; fn must then raise PointInterrupted.
+        Its files must live in the shared workdir; its result is returned."""
+        key = f"mkt-dem-{name}-{uuid.uuid4().hex[:8]}"
+        return self.client.submit(_dask_task, fn, *args, key=key, pure=False)
 
     def wait(self, handles: list, timeout: float) -> set:
         # distributed.wait would need this client as the process-wide default
