@@ -295,3 +295,27 @@ def test_bad_executor_arguments(tmp_path: Path, args: list[str], words: list[str
     r = _run([str(cfg), *args], tmp_path)
     assert r.returncode == 2, r.stdout + r.stderr
     assert all(w in r.stderr for w in words), r.stderr
+
+
+class _FakeClient:
+    def __init__(self, seen):
+        self.seen = seen
+
+    def run(self, fn, path):
+        assert Path(path).is_file()            # the probe exists while the workers look
+        return self.seen
+
+
+def test_workdir_not_shared_is_refused(tmp_path: Path, capsys) -> None:
+    """A worker that cannot see the runner's workdir: an error naming it (negative
+    control of the check), before anything is submitted; no workers yet: a warning."""
+    from mkt.dem.executor import DaskExecutor
+    from mkt.errors import Failed
+
+    ex = DaskExecutor(_FakeClient({"tcp://127.0.0.1:40001": True, "tcp://127.0.0.1:40002": False}))
+    with pytest.raises(Failed, match=r"not visible on Dask worker\(s\) \['tcp://127.0.0.1:40002'\]"):
+        ex.check_shared(tmp_path / "work")
+    DaskExecutor(_FakeClient({"tcp://127.0.0.1:40001": True})).check_shared(tmp_path / "work")
+    DaskExecutor(_FakeClient({})).check_shared(tmp_path / "work")
+    assert "no workers yet" in capsys.readouterr().err
+    assert not list((tmp_path / "work").iterdir())   # the probe is removed

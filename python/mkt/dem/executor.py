@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import fcntl
 import os
+import sys
 import threading
 import time
 import uuid
@@ -263,10 +264,17 @@ class DaskExecutor:
         probe.write_text("mkt\n")
         try:
             seen = self.client.run(_sees_path, str(probe.resolve()))
+        except Exception as exc:
+            raise Failed(f"checking the Dask workers failed ({type(exc).__name__}: {exc}); "
+                         f"every worker needs the mkt package (the same checkout and venv "
+                         f"as the runner)") from None
         finally:
             probe.unlink(missing_ok=True)
-        if not seen:
-            raise Failed("the Dask cluster has no workers")
+        if not seen:  # e.g. batch jobs of dask-jobqueue still queued: points wait for them
+            print(f"mkt dem: warning: the Dask cluster has no workers yet; the points wait "
+                  f"for them (the shared-workdir check of {workdir} is skipped)",
+                  file=sys.stderr)
+            return
         blind = sorted(w for w, ok in seen.items() if not ok)
         if blind:
             raise Failed(f"the campaign workdir {workdir} is not visible on Dask worker(s) "
