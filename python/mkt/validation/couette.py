@@ -202,16 +202,23 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(5, 3.8))
-    for series in conv.get("series", []):
+    for k, series in enumerate(conv.get("series", [])):
         ns = [r["n"] for r in series["rows"]]
         for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
-            ax.loglog(ns, [r["err"][q] for r in series["rows"]], mk + "-",
+            ax.loglog(ns, [r["err"][q] for r in series["rows"]], mk + ("-" if k == 0 else "--"),
+                      color={"u": "C0", "Theta": "C1", "phi": "C2"}[q],
                       label=f"{series['label']}: {q}")
     if conv.get("series"):
         n0 = np.array([min(r["n"] for s in conv["series"] for r in s["rows"]),
                        max(r["n"] for s in conv["series"] for r in s["rows"])], dtype=float)
         ax.loglog(n0, 1e-2 * (n0 / n0[0]) ** -2, "k:", label="slope −2")
     ax.axhline(1e-3, color="grey", lw=0.8)
+    allns = sorted({r["n"] for s in conv.get("series", []) for r in s["rows"]})
+    if allns:
+        from matplotlib.ticker import NullFormatter
+        ax.set_xticks(allns)
+        ax.set_xticklabels([str(n) for n in allns])
+        ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("cells across the gap N")
     ax.set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
     ax.legend(fontsize=6)
@@ -266,7 +273,9 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
         initial = {"z": zc, "u": st["u"], "Theta": st["Theta"], "phi": st["phi"]}
         rows.append({"n": int(n), "n_correctors": c.n_correctors,
                      "err": foam1d.compare(st, prof, s["h"]),
-                     "steadiness": foam1d.steadiness(case), "wall_s": round(wall, 1),
+                     "steadiness": foam1d.steadiness(case),
+                     "steadiness_by": foam1d.steadiness(case, per_quantity=True),
+                     "wall_s": round(wall, 1),
                      "cpu_s": foam1d.execution_time(case),
                      "gas": foam1d.gas_terms(st, prof, 1e-3), "time": st["time"]})
         if progress:

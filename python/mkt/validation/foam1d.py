@@ -383,14 +383,16 @@ def read_state(case: Path, time_name: str | None = None) -> dict[str, np.ndarray
     return out
 
 
-def steadiness(case: Path) -> float:
-    """Largest relative change of u, Θ, φ between the last two written times."""
+def steadiness(case: Path, per_quantity: bool = False) -> float | dict[str, float]:
+    """Largest relative change of u, Θ, φ between the last two written times (or the
+    change of each, ``per_quantity``)."""
     ts = times(case)
     if len(ts) < 2:
-        return math.inf
+        return {k: math.inf for k in ("u", "Theta", "phi")} if per_quantity else math.inf
     a, b = read_state(case, ts[-2]), read_state(case, ts[-1])
-    return max(float(np.max(np.abs(a[k] - b[k])) / np.max(np.abs(b[k])))
-               for k in ("u", "Theta", "phi"))
+    d = {k: float(np.max(np.abs(a[k] - b[k])) / np.max(np.abs(b[k])))
+         for k in ("u", "Theta", "phi")}
+    return d if per_quantity else max(d.values())
 
 
 def compare(state: dict[str, np.ndarray], prof: bvp.Profile, h: float) -> dict[str, float]:
