@@ -1,4 +1,6 @@
 # mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM v1912 (Debian build)
+#
+# This file is part of mkt (GPL-3.0-or-later: see LICENSE at the repository root).
 cmake_minimum_required(VERSION 3.18)
 project(mkt LANGUAGES CXX)
 

@@ -1,10 +1,13 @@
 # mkt C++ plug-in: the Chialvo & Sundaresan (2013) modified kinetic theory for the
+#
+# This file is part of mkt (GPL-3.0-or-later: see LICENSE at the repository root).
 # Debian build of OpenFOAM v1912.
 #
 # Builds two libraries from the same sources, one per Euler-Euler solver family:
 #   libmktKineticTheoryModels.so          twoPhaseEulerFoam
 #   libmktReactingKineticTheoryModels.so  reactingTwoPhaseEulerFoam
-# Both are installed to <prefix>/lib (the project's setup uses prefix = platform/).
+# and the phaseAcceleration fvOption, libmktPhaseAcceleration.so (any solver).
+# All are installed to <prefix>/lib (the project's setup uses prefix = platform/).
 #
 # Needs the OpenFOAM sources matching the installed binaries (apt-get source openfoam)
 # for the headers: -DOPENFOAM_SRC=/path/to/openfoam-1912.200626. Flat include trees
@@ -114,6 +117,7 @@ set(MKT_OF_OPTIONS
 # ---- sources --------------------------------------------------------------------
 set(MKT_KT "${CMAKE_CURRENT_SOURCE_DIR}/kineticTheoryModels")
 set(MKT_SOURCES
+  ${MKT_KT}/mktTools/mktKeywords.C
   ${MKT_KT}/ChialvoSundaresanCoeffs/ChialvoSundaresanCoeffs.C
   ${MKT_KT}/radialModel/ChialvoSundaresan/ChialvoSundaresanRadial.C
   ${MKT_KT}/radialModel/Torquato/TorquatoRadial.C
@@ -169,5 +173,27 @@ mkt_add_family(mktKineticTheoryModels MKT_FAMILY_TWOPHASEEULERFOAM=1
                "${MKT_INCLUDES_TPEF}" "${MKT_LIBS_TPEF}")
 mkt_add_family(mktReactingKineticTheoryModels MKT_FAMILY_REACTINGTWOPHASEEULERFOAM=1
                "${MKT_INCLUDES_REF}" "${MKT_LIBS_REF}")
+
+# ---- the phaseAcceleration fvOption (a body force alpha rho a; the inclinedChute
+# tutorial) --------------------------------------------------------------------
+# Uses no class of either solver family: one library for both.
+set(MKT_FVOPTIONS "${CMAKE_CURRENT_SOURCE_DIR}/fvOptions")
+add_library(mktPhaseAcceleration SHARED
+  ${MKT_FVOPTIONS}/phaseAccelerationSource/phaseAccelerationSource.C)
+target_include_directories(mktPhaseAcceleration PRIVATE
+  ${MKT_FVOPTIONS}/phaseAccelerationSource
+  ${MKT_LNINCLUDE}/finiteVolume
+  ${MKT_LNINCLUDE}/meshTools
+  ${MKT_LNINCLUDE}/OpenFOAM
+  ${MKT_LNINCLUDE}/OSspecific)
+target_compile_definitions(mktPhaseAcceleration PRIVATE ${MKT_OF_DEFINITIONS})
+target_compile_options(mktPhaseAcceleration PRIVATE ${MKT_OF_OPTIONS})
+set_target_properties(mktPhaseAcceleration PROPERTIES
+  CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+  INSTALL_RPATH "\$ORIGIN;${OPENFOAM_LIBDIR}")
+target_link_options(mktPhaseAcceleration PRIVATE -L${OPENFOAM_LIBDIR} -Wl,--no-undefined)
+target_link_libraries(mktPhaseAcceleration PRIVATE
+  -lfiniteVolume -lfvOptions -lmeshTools -lOpenFOAM -lPstream)
+install(TARGETS mktPhaseAcceleration LIBRARY DESTINATION lib COMPONENT mktPlugin)
 
 add_subdirectory(applications)

@@ -11,11 +11,19 @@ from __future__ import annotations
 import re
 import subprocess
 
+import numpy as np
 import pytest
 
 from cpp_cases.fixtures import *  # noqa: F401,F403  (base_case)
-from cpp_cases.foamcase import (FAMILIES, OTHER, PLATFORM_LIB, clone, lib_path, run,
-                                set_control, solver_ok, stock_kt_ras, write_turbulence)
+from cpp_cases.foamcase import (FAMILIES, OTHER, PLATFORM_LIB, clone, latest_time, lib_path,
+                                read_field, run, set_control, solver_ok, stock_kt_ras,
+                                write_turbulence)
+
+# the phaseAcceleration fvOption (src_cpp/fvOptions), one library for both families
+FVOPTION_LIB = "libmktPhaseAcceleration.so"
+# the turbulence and phase-system libraries of the two solver families
+FAMILY_LIBS = {"libphaseCompressibleTurbulenceModels.so", "libcompressibleTwoPhaseSystem.so",
+               "libtwoPhaseReactingTurbulenceModels.so", "libreactingTwoPhaseSystem.so"}
 
 
 def test_two_libraries_with_distinct_names_installed():
@@ -99,3 +107,67 @@ def test_without_the_guard_the_stock_libraries_fail(base_case, tmp_path):
                env={"MKT_DISABLE_FAMILY_GUARD": "1"})
     assert proc.returncode != 0
     assert "Duplicate entry" in proc.stdout
+
+
+def _needed(lib) -> list[str]:
+    return re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]",
+                      subprocess.run(["readelf", "-d", str(lib)], capture_output=True,
+                                     text=True, check=True).stdout)
+
+
+def test_fvoption_library_installed_resolved_and_family_free():
+    lib = PLATFORM_LIB / FVOPTION_LIB
+    assert lib.is_file(), f"{lib} is not installed"
+    out = subprocess.run(["ldd", "-r", str(lib)], capture_output=True, text=True, check=True)
+    assert "undefined symbol" not in out.stdout + out.stderr, out.stdout + out.stderr
+    assert "not found" not in out.stdout + out.stderr
+    needed = _needed(lib)
+    assert "libfiniteVolume.so" in needed
+    assert not FAMILY_LIBS & set(needed), needed
+
+
+FVOPTIONS = """FoamFile { version 2.0; format ascii; class dictionary; object fvOptions; }
+push
+{
+    type            phaseAcceleration;
+    active          yes;
+    selectionMode   all;
+    phaseAccelerationCoeffs { fields (U.particles); acceleration (%r 0 0); }
+}
+"""
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_fvoption_accelerates_the_phase_in_either_family(base_case, tmp_path, family):
+    """The source acts on the phase it names, in either family's solver.
+
+    Three time steps of the stock bed (at rest in x) with a = 10 m/s^2 along x on
+    the particles. Newton's second law bounds the alpha-weighted mean particle
+    velocity by the free acceleration a*t: drag, the side walls and the pressure
+    the mixture builds against them only take from it (measured 0.79 a*t). It must
+    be a sizeable part of a*t (> 0.1 a*t): a source missing the factor alpha rho
+    (eqn += a in the compressible form) would give ~1/2500 of it. Control: without
+    the fvOption the bed stays at rest in x (below 0.1 % of a*t). Newton's law
+    layer by layer, with this source driving a periodic chute, is
+    tests/test_chute.py.
+    """
+    a, end = 10.0, 0.0006
+    means = {}
+    for with_source in (True, False):
+        case = clone(base_case(family), tmp_path / f"{family}-{with_source}")
+        set_control(case, end_time=end, libs=[FVOPTION_LIB] if with_source else None)
+        if with_source:
+            (case / "constant" / "fvOptions").write_text(FVOPTIONS % a)
+        proc = run(case, [FAMILIES[family]["solver"]], "log.solver",
+                   env={"LD_LIBRARY_PATH": str(PLATFORM_LIB)})
+        assert solver_ok(proc.stdout)
+        if with_source:
+            assert re.search(r"phaseAcceleration push: fields .*U\.particles.*, "
+                             r"acceleration \(10 0 0\)", proc.stdout), proc.stdout[-3000:]
+        t = latest_time(case)
+        assert float(t) == pytest.approx(end)
+        alpha = read_field(case, t, "alpha.particles")
+        u = read_field(case, t, "U.particles")
+        means[with_source] = float(np.sum(alpha * u[:, 0]) / np.sum(alpha))
+    assert abs(means[False]) < 1e-3 * a * end, means
+    assert 0.1 * a * end < means[True] <= a * end * (1 + 1e-9), means

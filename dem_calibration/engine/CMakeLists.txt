@@ -1,4 +1,6 @@
 # mkt-liggghts: LIGGGHTS 3.8.0 driver with the cure for Debian's triclinic-box bug.
+#
+# This file is part of mkt (GPL-3.0-or-later: see LICENSE at the repository root).
 # Builds either as part of the top-level project (add_subdirectory) or on its own:
 #   cmake -S dem_calibration/engine -B build-dem && cmake --build build-dem
 cmake_minimum_required(VERSION 3.18)

@@ -1,4 +1,6 @@
 # mkt verification applications, one per Euler-Euler solver family:
+#
+# This file is part of mkt (GPL-3.0-or-later: see LICENSE at the repository root).
 #   mktEvaluateClosures          twoPhaseEulerFoam family (stock models from
 #                                libphaseCompressibleTurbulenceModels, plug-in
 #                                libmktKineticTheoryModels)

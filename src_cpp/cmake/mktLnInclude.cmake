@@ -1,5 +1,7 @@
 # mkt_lninclude(<dest> <srcdir>)
 #
+# This file is part of mkt (GPL-3.0-or-later: see LICENSE at the repository root).
+#
 # Make <dest> a flat folder of symbolic links to every source file below <srcdir>,
 # like OpenFOAM's wmakeLnInclude (same file patterns, same pruned folders). Runs at
 # configure time; re-running only adds links that are missing and drops dead ones,

@@ -1,6 +1,28 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the OpenFOAM v1912 applications and the
+    twoPhaseEulerFoam solvers (set-up of the case and the phase system):
+    Copyright (C) 2011-2019 OpenFOAM Foundation
+    Copyright (C) 2019 OpenCFD Ltd.
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Application
     mktEvaluateClosures (twoPhaseEulerFoam family)
     mktReactingEvaluateClosures (reactingTwoPhaseEulerFoam family)
@@ -254,6 +276,27 @@ wordList modelList(const dictionary& dict, const word& key)
 }
 
 
+//- For every type named in the list <key>s of setDict: select the sub-model
+//  of that type through the stock selector Model::New (setDict with
+//  <key> = type) and call eval(type, model)
+template<class Model, class Eval>
+void forEachModel
+(
+    const dictionary& setDict,
+    const word& key,
+    const Eval& eval
+)
+{
+    for (const word& type : modelList(setDict, key + "s"))
+    {
+        dictionary d(setDict);
+        d.set(key, type);
+        autoPtr<Model> m(Model::New(d));
+        eval(type, m());
+    }
+}
+
+
 //- The RAS model itself: construct the case's two-phase system (its particle
 //  phase carries the RAS model of constant/turbulenceProperties.<phase>),
 //  correct the particle turbulence once and write the model's fields
@@ -483,91 +526,89 @@ int main(int argc, char *argv[])
                 setDict.getOrDefault<scalar>("alphaMinFriction", 0.5)
             );
 
-            for (const word& type : modelList(setDict, "radialModels"))
-            {
-                dictionary d(setDict);
-                d.set("radialModel", type);
-                autoPtr<kineticTheoryModels::radialModel> m
-                (
-                    kineticTheoryModels::radialModel::New(d)
-                );
-                const word base(prefix + ".radial." + type + ".");
-                table.set
-                (
-                    base + "g0",
-                    cells,
-                    m->g0(talpha(), alphaMinFriction, alphaMax)()
-                        .primitiveField()
-                );
-                table.set
-                (
-                    base + "g0prime",
-                    cells,
-                    m->g0prime(talpha(), alphaMinFriction, alphaMax)()
-                        .primitiveField()
-                );
-            }
+            namespace ktm = kineticTheoryModels;
 
-            for (const word& type : modelList(setDict, "granularPressureModels"))
-            {
-                dictionary d(setDict);
-                d.set("granularPressureModel", type);
-                autoPtr<kineticTheoryModels::granularPressureModel> m
-                (
-                    kineticTheoryModels::granularPressureModel::New(d)
-                );
-                const word base(prefix + ".pressure." + type + ".");
-                table.set
-                (
-                    base + "coeff",
-                    cells,
-                    m->granularPressureCoeff(talpha(), tg0(), trho(), eDim)()
-                        .primitiveField()
-                );
-                table.set
-                (
-                    base + "coeffPrime",
-                    cells,
-                    m->granularPressureCoeffPrime
+            forEachModel<ktm::radialModel>
+            (
+                setDict,
+                "radialModel",
+                [&](const word& type, const ktm::radialModel& m)
+                {
+                    const word base(prefix + ".radial." + type + ".");
+                    table.set
                     (
-                        talpha(), tg0(), tg0prime(), trho(), eDim
-                    )().primitiveField()
-                );
-            }
+                        base + "g0",
+                        cells,
+                        m.g0(talpha(), alphaMinFriction, alphaMax)()
+                            .primitiveField()
+                    );
+                    table.set
+                    (
+                        base + "g0prime",
+                        cells,
+                        m.g0prime(talpha(), alphaMinFriction, alphaMax)()
+                            .primitiveField()
+                    );
+                }
+            );
 
-            for (const word& type : modelList(setDict, "viscosityModels"))
-            {
-                dictionary d(setDict);
-                d.set("viscosityModel", type);
-                autoPtr<kineticTheoryModels::viscosityModel> m
-                (
-                    kineticTheoryModels::viscosityModel::New(d)
-                );
-                table.set
-                (
-                    prefix + ".viscosity." + type + ".nu",
-                    cells,
-                    m->nu(talpha(), tTheta(), tg0(), trho(), td(), eDim)()
-                        .primitiveField()
-                );
-            }
+            forEachModel<ktm::granularPressureModel>
+            (
+                setDict,
+                "granularPressureModel",
+                [&](const word& type, const ktm::granularPressureModel& m)
+                {
+                    const word base(prefix + ".pressure." + type + ".");
+                    table.set
+                    (
+                        base + "coeff",
+                        cells,
+                        m.granularPressureCoeff(talpha(), tg0(), trho(), eDim)()
+                            .primitiveField()
+                    );
+                    table.set
+                    (
+                        base + "coeffPrime",
+                        cells,
+                        m.granularPressureCoeffPrime
+                        (
+                            talpha(), tg0(), tg0prime(), trho(), eDim
+                        )().primitiveField()
+                    );
+                }
+            );
 
-            for (const word& type : modelList(setDict, "conductivityModels"))
-            {
-                dictionary d(setDict);
-                d.set("conductivityModel", type);
-                autoPtr<kineticTheoryModels::conductivityModel> m
-                (
-                    kineticTheoryModels::conductivityModel::New(d)
-                );
-                table.set
-                (
-                    prefix + ".conductivity." + type + ".kappa",
-                    cells,
-                    m->kappa(talpha(), tTheta(), tg0(), trho(), td(), eDim)()
-                        .primitiveField()
-                );
-            }
+            forEachModel<ktm::viscosityModel>
+            (
+                setDict,
+                "viscosityModel",
+                [&](const word& type, const ktm::viscosityModel& m)
+                {
+                    table.set
+                    (
+                        prefix + ".viscosity." + type + ".nu",
+                        cells,
+                        m.nu(talpha(), tTheta(), tg0(), trho(), td(), eDim)()
+                            .primitiveField()
+                    );
+                }
+            );
+
+            forEachModel<ktm::conductivityModel>
+            (
+                setDict,
+                "conductivityModel",
+                [&](const word& type, const ktm::conductivityModel& m)
+                {
+                    table.set
+                    (
+                        prefix + ".conductivity." + type + ".kappa",
+                        cells,
+                        m.kappa(talpha(), tTheta(), tg0(), trho(), td(), eDim)()
+                            .primitiveField()
+                    );
+                }
+            );
 
 #ifdef MKT_WITH_PLUGIN
             // The per-cell closures of the RAS model, through the header the
@@ -583,11 +624,7 @@ int main(int argc, char *argv[])
                     coeffs,
                     setDict
                 );
-                const word corr
-                (
-                    setDict.getOrDefault<word>("conductivityCorrection", "none")
-                );
-                csc.setDeltaLambdaTau(corr == "deltaTau");
+                csc.readConductivityCorrection(setDict);
                 const Constants& c = csc.constants();
 
                 const word base(prefix + ".closures.");

@@ -1,6 +1,24 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Namespace
     Foam::ChialvoSundaresanClosures
 
@@ -187,6 +205,21 @@ inline double phiEff(double phi, double phiMin)
     return std::max(std::min(phi, 1.0), phiMin);
 }
 
+//- The regularisation of docs/model.md: above phiR (= phic - deltaPhiReg)
+//  the radial function is replaced by its tangent at phiR (finite,
+//  increasing, C1); exact(phi) is the unregularised function
+template<class Exact>
+inline Radial tangentAbove(double phi, double phiR, const Exact& exact)
+{
+    if (phi > phiR)
+    {
+        Radial r = exact(phiR);
+        r.g0 += r.g0prime*(phi - phiR);
+        return r;
+    }
+    return exact(phi);
+}
+
 //- Carnahan-Starling, Eq. (11): (1 - phi/2)/(1 - phi)^3
 inline double gCS(double phi)
 {
@@ -223,14 +256,12 @@ inline Radial g0ChialvoSundaresan
     double deltaPhiReg
 )
 {
-    const double phiR = phic - deltaPhiReg;
-    if (phi > phiR)
-    {
-        Radial r = g0ChialvoSundaresanExact(phiR, phic, alpha2);
-        r.g0 += r.g0prime*(phi - phiR);
-        return r;
-    }
-    return g0ChialvoSundaresanExact(phi, phic, alpha2);
+    return tangentAbove
+    (
+        phi,
+        phic - deltaPhiReg,
+        [=](double p) { return g0ChialvoSundaresanExact(p, phic, alpha2); }
+    );
 }
 
 //- Eq. (12) without regularisation (Torquato 1995): gCS below phif,
@@ -255,14 +286,12 @@ inline Radial g0Torquato
     double deltaPhiReg
 )
 {
-    const double phiR = phic - deltaPhiReg;
-    if (phi > phiR)
-    {
-        Radial r = g0TorquatoExact(phiR, phic, phif);
-        r.g0 += r.g0prime*(phi - phiR);
-        return r;
-    }
-    return g0TorquatoExact(phi, phic, phif);
+    return tangentAbove
+    (
+        phi,
+        phic - deltaPhiReg,
+        [=](double p) { return g0TorquatoExact(p, phic, phif); }
+    );
 }
 
 

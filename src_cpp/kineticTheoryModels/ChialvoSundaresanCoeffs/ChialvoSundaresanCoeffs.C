@@ -1,10 +1,28 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #include "ChialvoSundaresanCoeffs.H"
-#include "error.H"
-#include "OStringStream.H"
+#include "mktKeywords.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -15,6 +33,30 @@ namespace kineticTheoryModels
     defineTypeNameAndDebug(ChialvoSundaresanCoeffs, 0);
 }
 }
+
+
+const Foam::Enum
+<
+    Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::muExtrapolationType
+>
+Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::muExtrapolationNames
+({
+    {muExtrapolationType::error, "error"},
+    {muExtrapolationType::clamp, "clamp"}
+});
+
+
+const Foam::Enum
+<
+    Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::
+    conductivityCorrectionType
+>
+Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::
+conductivityCorrectionNames
+({
+    {conductivityCorrectionType::none, "none"},
+    {conductivityCorrectionType::deltaTau, "deltaTau"}
+});
 
 
 namespace
@@ -33,146 +75,6 @@ namespace
         }
         return l;
     }
-
-    std::string str(const Foam::scalar v)
-    {
-        Foam::OStringStream os;
-        os.precision(17);
-        os << v;
-        return os.str();
-    }
-
-    std::string str(const Foam::scalarList& v)
-    {
-        Foam::OStringStream os;
-        os.precision(17);
-        os << '(';
-        forAll(v, i)
-        {
-            os << (i ? " " : "") << v[i];
-        }
-        os << ')';
-        return os.str();
-    }
-}
-
-
-// * * * * * * * * * * * * Validation helpers * * * * * * * * * * * * * * * //
-
-std::string Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::toString
-(
-    const scalar v
-)
-{
-    return str(v);
-}
-
-
-void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::fatal
-(
-    const dictionary& dict,
-    const word& keyword,
-    const std::string& message
-)
-{
-    const entry* eptr = dict.findEntry(keyword, keyType::LITERAL);
-
-    FatalIOErrorInFunction(dict)
-        << "Invalid keyword '" << keyword << "' in dictionary "
-        << dict.name();
-    if (eptr)
-    {
-        FatalIOError << " (line " << eptr->startLineNumber() << ")";
-    }
-    FatalIOError
-        << ":" << nl << "    " << keyword << ": " << message.c_str() << nl
-        << exit(FatalIOError);
-}
-
-
-Foam::scalar Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::readE
-(
-    const dictionary& dict
-)
-{
-    if (!dict.found("e", keyType::LITERAL))
-    {
-        fatal
-        (
-            dict,
-            "e",
-            "the restitution coefficient e is required (a value in (0, 1])"
-        );
-    }
-    const scalar e = dimensionedScalar("e", dimless, dict).value();
-    if (!(e > 0 && e <= 1))
-    {
-        fatal(dict, "e", "e = " + str(e) + " must be in (0, 1]");
-    }
-    return e;
-}
-
-
-Foam::scalar Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::readPositive
-(
-    const dictionary& dict,
-    const word& keyword,
-    const scalar deflt,
-    const bool strict
-)
-{
-    const scalar v =
-        dimensionedScalar::getOrDefault(keyword, dict, dimless, deflt).value();
-
-    if (!std::isfinite(v) || (strict ? !(v > 0) : !(v >= 0)))
-    {
-        fatal
-        (
-            dict,
-            keyword,
-            keyword + " = " + str(v) + " must be " + (strict ? "> 0" : ">= 0")
-          + " (the paper's value is " + str(deflt) + ")"
-        );
-    }
-    return v;
-}
-
-
-Foam::scalar Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::readPhiMin
-(
-    const dictionary& dict
-)
-{
-    const scalar v =
-        dimensionedScalar::getOrDefault("phiMin", dict, dimless, 1e-6).value();
-    if (!(v > 0 && v <= 0.01))
-    {
-        fatal(dict, "phiMin", "phiMin = " + str(v) + " must be in (0, 0.01]");
-    }
-    return v;
-}
-
-
-Foam::scalar
-Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::readDeltaPhiReg
-(
-    const dictionary& dict,
-    const scalar upper
-)
-{
-    const scalar v =
-        dimensionedScalar::getOrDefault("deltaPhiReg", dict, dimless, 1e-3)
-       .value();
-    if (!(v > 0 && v < upper))
-    {
-        fatal
-        (
-            dict,
-            "deltaPhiReg",
-            "deltaPhiReg = " + str(v) + " must be in (0, " + str(upper) + ")"
-        );
-    }
-    return v;
 }
 
 
@@ -212,7 +114,7 @@ Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::ChialvoSundaresanCoeffs
     muTable_(table(muTable0)),
     phicTable_(table(phicTable0)),
     etasTable_(table(etasTable0)),
-    muExtrapolation_("error"),
+    muExtrapolation_(muExtrapolationType::error),
     gammaDotMin_("gammaDotMin", dimless/dimTime, 1e-6),
     constants_()
 {
@@ -232,162 +134,133 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
 
     // Restitution coefficient (from eDict; inside stock kineticTheory this is
     // kineticTheoryCoeffs, and an e in ChialvoSundaresanCoeffs must agree)
-    c.e = readE(eDict);
+    c.e = mkt::readE(eDict);
     if (&eDict != &dict && dict.found("e", keyType::LITERAL))
     {
         const scalar e2 = dimensionedScalar("e", dimless, dict).value();
         if (e2 != c.e)
         {
-            fatal
+            mkt::fatalKeyword
             (
                 dict,
                 "e",
-                "e = " + str(e2) + " differs from e = " + str(c.e)
-              + " of " + eDict.name() + "; inside kineticTheory, e is read"
-                " from kineticTheoryCoeffs: remove it here"
+                "e = " + mkt::toString(e2) + " differs from e = "
+              + mkt::toString(c.e) + " of " + eDict.name()
+              + "; inside kineticTheory, e is read from kineticTheoryCoeffs:"
+                " remove it here"
             );
         }
     }
 
     // Table II
-    muTable_ = dict.getOrDefault<scalarList>("muTable", table(muTable0));
-    phicTable_ = dict.getOrDefault<scalarList>("phicTable", table(phicTable0));
-    etasTable_ = dict.getOrDefault<scalarList>("etasTable", table(etasTable0));
+    muTable_ =
+        mkt::getListOrDefault
+        (
+            dict, "muTable", table(muTable0), mkt::range::atLeast(0), "node"
+        );
+    phicTable_ =
+        mkt::getListOrDefault
+        (
+            dict,
+            "phicTable",
+            table(phicTable0),
+            mkt::range(0, false, 1, false),
+            "phic"
+        );
+    etasTable_ =
+        mkt::getListOrDefault
+        (
+            dict, "etasTable", table(etasTable0), mkt::range::atLeast(0), "etas"
+        );
 
     const label n = muTable_.size();
     if (n < 2)
     {
-        fatal
+        mkt::fatalKeyword
         (
             dict,
             "muTable",
-            "muTable = " + str(muTable_) + " must have at least 2 nodes"
+            "muTable = " + mkt::toString(muTable_)
+          + " must have at least 2 nodes"
         );
     }
-    if (phicTable_.size() != n)
+    auto sameLength = [&dict, n](const word& keyword, const scalarList& l)
     {
-        fatal
-        (
-            dict,
-            "phicTable",
-            "phicTable has " + std::to_string(phicTable_.size())
-          + " values but muTable has " + std::to_string(n)
-          + ": Table II lists must have equal lengths"
-        );
-    }
-    if (etasTable_.size() != n)
-    {
-        fatal
-        (
-            dict,
-            "etasTable",
-            "etasTable has " + std::to_string(etasTable_.size())
-          + " values but muTable has " + std::to_string(n)
-          + ": Table II lists must have equal lengths"
-        );
-    }
-    forAll(muTable_, i)
-    {
-        if (!std::isfinite(muTable_[i]) || muTable_[i] < 0)
+        if (l.size() != n)
         {
-            fatal
+            mkt::fatalKeyword
+            (
+                dict,
+                keyword,
+                keyword + " has " + std::to_string(l.size())
+              + " values but muTable has " + std::to_string(n)
+              + ": Table II lists must have equal lengths"
+            );
+        }
+    };
+    sameLength("phicTable", phicTable_);
+    sameLength("etasTable", etasTable_);
+    for (label i = 1; i < n; ++i)
+    {
+        if (!(muTable_[i] > muTable_[i - 1]))
+        {
+            mkt::fatalKeyword
             (
                 dict,
                 "muTable",
-                "muTable = " + str(muTable_) + ": each node must be finite and"
-                " >= 0"
-            );
-        }
-        if (i > 0 && !(muTable_[i] > muTable_[i - 1]))
-        {
-            fatal
-            (
-                dict,
-                "muTable",
-                "muTable = " + str(muTable_) + " must be strictly increasing"
-                " in mu (node " + std::to_string(i) + ")"
-            );
-        }
-        if (!(phicTable_[i] > 0 && phicTable_[i] < 1))
-        {
-            fatal
-            (
-                dict,
-                "phicTable",
-                "phicTable = " + str(phicTable_) + ": each phic must be in"
-                " (0, 1) (node " + std::to_string(i) + ")"
-            );
-        }
-        if (!std::isfinite(etasTable_[i]) || etasTable_[i] < 0)
-        {
-            fatal
-            (
-                dict,
-                "etasTable",
-                "etasTable = " + str(etasTable_) + ": each etas must be >= 0"
-                " (node " + std::to_string(i) + ")"
+                "muTable = " + mkt::toString(muTable_)
+              + " must be strictly increasing in mu (node "
+              + std::to_string(i) + ")"
             );
         }
     }
 
     // Constants of Sec. IV, f(mu), psi and chi
-    c.I0 = readPositive(dict, "I0", 0.2, true);
-    c.alpha = readPositive(dict, "alpha", 0.36, false);
-    c.alpha1 = readPositive(dict, "alpha1", 0.06, false);
-    c.alpha2 = readPositive(dict, "alpha2", 0.58, false);
-    c.fA = readPositive(dict, "fA", 1.5, false);
-    c.fB = readPositive(dict, "fB", 3.0, false);
-    c.psiA = readPositive(dict, "psiA", 0.3, false);
-    c.psiB = readPositive(dict, "psiB", 2.0/3.0, false);
-    c.psiC = readPositive(dict, "psiC", 8.0, false);
-    c.chiExponent = readPositive(dict, "chiExponent", 1.5, true);
+    c.I0 = mkt::getPaperConstant(dict, "I0", 0.2, true);
+    c.alpha = mkt::getPaperConstant(dict, "alpha", 0.36, false);
+    c.alpha1 = mkt::getPaperConstant(dict, "alpha1", 0.06, false);
+    c.alpha2 = mkt::getPaperConstant(dict, "alpha2", 0.58, false);
+    c.fA = mkt::getPaperConstant(dict, "fA", 1.5, false);
+    c.fB = mkt::getPaperConstant(dict, "fB", 3.0, false);
+    c.psiA = mkt::getPaperConstant(dict, "psiA", 0.3, false);
+    c.psiB = mkt::getPaperConstant(dict, "psiB", 2.0/3.0, false);
+    c.psiC = mkt::getPaperConstant(dict, "psiC", 8.0, false);
+    c.chiExponent = mkt::getPaperConstant(dict, "chiExponent", 1.5, true);
 
     // Regularisation
-    c.deltaPhiReg = readDeltaPhiReg(dict, min(phicTable_));
-    c.phiMin = readPhiMin(dict);
-    gammaDotMin_ =
-        dimensionedScalar::getOrDefault
+    c.deltaPhiReg =
+        mkt::readDeltaPhiReg(dict, min(phicTable_), "min(phicTable)");
+    c.phiMin = mkt::readPhiMin(dict);
+    gammaDotMin_.value() =
+        mkt::getScalarOrDefault
         (
-            "gammaDotMin",
             dict,
+            "gammaDotMin",
+            1e-6,
+            mkt::range::above(0),
             dimless/dimTime,
-            1e-6
+            " [1/s]"
         );
-    if (!(gammaDotMin_.value() > 0) || !std::isfinite(gammaDotMin_.value()))
-    {
-        fatal
-        (
-            dict,
-            "gammaDotMin",
-            "gammaDotMin = " + str(gammaDotMin_.value()) + " must be > 0 [1/s]"
-        );
-    }
     c.gammaDotMin = gammaDotMin_.value();
 
-    muExtrapolation_ = dict.getOrDefault<word>("muExtrapolation", "error");
-    if (muExtrapolation_ != "error" && muExtrapolation_ != "clamp")
-    {
-        fatal
+    muExtrapolation_ =
+        mkt::getEnumOrDefault
         (
             dict,
             "muExtrapolation",
-            "muExtrapolation " + muExtrapolation_ + " is not one of"
-            " (error clamp)"
+            muExtrapolationNames,
+            muExtrapolationType::error
         );
-    }
 
     // Friction coefficient
-    if (!dict.found("mu", keyType::LITERAL))
-    {
-        fatal
+    c.mu =
+        mkt::getScalar
         (
             dict,
             "mu",
-            "the interparticle friction coefficient mu is required"
-            " (a value >= 0)"
+            mkt::range::atLeast(0),
+            "the interparticle friction coefficient"
         );
-    }
-    c.mu = dimensionedScalar("mu", dimless, dict).value();
     c.phic = phic(dict, c.mu);
     c.etas = interpolate(muTable_, etasTable_, c.mu);
 
@@ -395,22 +268,24 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
     // arithmetic: OpenFOAM traps floating-point exceptions)
     if (c.e == 1 && c.mu > 0)
     {
-        fatal
+        mkt::fatalKeyword
         (
             eDict,
             "e",
-            "e = 1 with mu = " + str(c.mu) + " > 0 makes psi of Eq. (32)"
-            " infinite ((1 - e^2)^(-psiB)): use e < 1"
+            "e = 1 with mu = " + mkt::toString(c.mu)
+          + " > 0 makes psi of Eq. (32) infinite ((1 - e^2)^(-psiB)):"
+            " use e < 1"
         );
     }
     const scalar eeff = c.e - ChialvoSundaresanClosures::f(c.mu, c.fA, c.fB);
     if (!(eeff > -1))
     {
-        fatal
+        mkt::fatalKeyword
         (
             dict,
             "fA",
-            "eeff = e - fA mu exp(-fB mu) = " + str(eeff) + " must be > -1"
+            "eeff = e - fA mu exp(-fB mu) = " + mkt::toString(eeff)
+          + " must be > -1"
         );
     }
 
@@ -424,27 +299,42 @@ Foam::scalar Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::phic
     const scalar mu
 ) const
 {
+    // mu >= 0 is checked where it is read
     const label n = muTable_.size();
-    if (!std::isfinite(mu) || mu < 0)
-    {
-        fatal(dict, "mu", "mu = " + str(mu) + " must be >= 0");
-    }
     if
     (
-        muExtrapolation_ == "error"
+        muExtrapolation_ == muExtrapolationType::error
      && (mu < muTable_[0] || mu > muTable_[n - 1])
     )
     {
-        fatal
+        mkt::fatalKeyword
         (
             dict,
             "mu",
-            "mu = " + str(mu) + " is outside the table muTable = "
-          + str(muTable_) + " (set muExtrapolation clamp; to use the end"
-            " values)"
+            "mu = " + mkt::toString(mu) + " is outside the table muTable = "
+          + mkt::toString(muTable_)
+          + " (set muExtrapolation clamp; to use the end values)"
         );
     }
     return interpolate(muTable_, phicTable_, mu);
+}
+
+
+void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::
+readConductivityCorrection
+(
+    const dictionary& dict
+)
+{
+    constants_.deltaLambdaTau =
+        mkt::getEnumOrDefault
+        (
+            dict,
+            "conductivityCorrection",
+            conductivityCorrectionNames,
+            conductivityCorrectionType::none
+        )
+     == conductivityCorrectionType::deltaTau;
 }
 
 
@@ -469,7 +359,8 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::write
         << ", deltaPhiReg " << c.deltaPhiReg
         << ", phiMin " << c.phiMin
         << ", gammaDotMin " << c.gammaDotMin
-        << ", muExtrapolation " << muExtrapolation_ << endl;
+        << ", muExtrapolation " << muExtrapolationNames[muExtrapolation_]
+        << endl;
 }
 
 

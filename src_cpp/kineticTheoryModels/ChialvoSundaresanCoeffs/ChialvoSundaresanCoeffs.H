@@ -1,6 +1,24 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Class
     Foam::kineticTheoryModels::ChialvoSundaresanCoeffs
 
@@ -42,7 +60,8 @@ Description
     linearly in mu (the rule of docs/model.md and of python/mkt/params.py).
 
     Every invalid value stops the run with a FatalIOError that names the
-    keyword and the dictionary file.
+    keyword, the value, the valid range and the dictionary file (the readers
+    of mktKeywords.H).
 
 SourceFiles
     ChialvoSundaresanCoeffs.C
@@ -55,6 +74,7 @@ SourceFiles
 #include "dictionary.H"
 #include "scalarList.H"
 #include "dimensionedScalar.H"
+#include "Enum.H"
 #include "ChialvoSundaresanClosures.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -70,6 +90,32 @@ namespace kineticTheoryModels
 
 class ChialvoSundaresanCoeffs
 {
+public:
+
+    //- Behaviour for mu outside the table (keyword muExtrapolation)
+    enum class muExtrapolationType
+    {
+        error,          //!< stop with a FatalIOError
+        clamp           //!< use the end values of the table
+    };
+
+    //- The names of muExtrapolationType
+    static const Enum<muExtrapolationType> muExtrapolationNames;
+
+    //- The conductivity correction deltaLambda (keyword
+    //  conductivityCorrection of the RAS model)
+    enum class conductivityCorrectionType
+    {
+        none,           //!< deltaLambda = 1
+        deltaTau        //!< deltaLambda = deltaTau
+    };
+
+    //- The names of conductivityCorrectionType
+    static const Enum<conductivityCorrectionType> conductivityCorrectionNames;
+
+
+private:
+
     // Private data
 
         //- mu nodes of Table II
@@ -81,8 +127,8 @@ class ChialvoSundaresanCoeffs
         //- etas at the nodes
         scalarList etasTable_;
 
-        //- Behaviour for mu outside the table: error or clamp
-        word muExtrapolation_;
+        //- Behaviour for mu outside the table
+        muExtrapolationType muExtrapolation_;
 
         //- Floor of the shear rate in the yield viscosity
         dimensionedScalar gammaDotMin_;
@@ -143,49 +189,24 @@ public:
             return constants_.etas;
         }
 
-        //- phic at another mu (checked against the table)
+        //- phic at mu (mu checked against the table)
         scalar phic(const dictionary& dict, const scalar mu) const;
 
-        //- Set the conductivity correction deltaLambda = deltaTau
-        void setDeltaLambdaTau(const bool on)
+        //- Read the conductivity correction (keyword conductivityCorrection
+        //  of dict, none | deltaTau, default none)
+        void readConductivityCorrection(const dictionary& dict);
+
+        //- The conductivity correction
+        conductivityCorrectionType conductivityCorrection() const
         {
-            constants_.deltaLambdaTau = on;
+            return
+                constants_.deltaLambdaTau
+              ? conductivityCorrectionType::deltaTau
+              : conductivityCorrectionType::none;
         }
 
         //- Write the constants in dictionary form
         void write(Ostream& os) const;
-
-
-    // Validation helpers (FatalIOError naming keyword and file)
-
-        //- A scalar as text with full precision (for messages)
-        static std::string toString(const scalar v);
-
-        //- Stop with a FatalIOError on keyword of dict
-        static void fatal
-        (
-            const dictionary& dict,
-            const word& keyword,
-            const std::string& message
-        );
-
-        //- Read the restitution coefficient e in (0, 1] from dict
-        static scalar readE(const dictionary& dict);
-
-        //- Read a scalar with default; check > 0 (strict) or >= 0
-        static scalar readPositive
-        (
-            const dictionary& dict,
-            const word& keyword,
-            const scalar deflt,
-            const bool strict
-        );
-
-        //- Read phiMin in (0, 0.01] with default 1e-6
-        static scalar readPhiMin(const dictionary& dict);
-
-        //- Read deltaPhiReg in (0, upper) with default 1e-3
-        static scalar readDeltaPhiReg(const dictionary& dict, scalar upper);
 };
 
 

@@ -1,5 +1,29 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the kineticTheoryModel of OpenFOAM v1912
+    (twoPhaseEulerFoam/phaseCompressibleTurbulenceModels/kineticTheoryModels/
+    kineticTheoryModel):
+    Copyright (C) 2011-2016 OpenFOAM Foundation
+    Copyright (C) 2019 OpenCFD Ltd.
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #define mktFamily_WithPhaseSystem
@@ -7,6 +31,9 @@
 
 #include "ChialvoSundaresanModel.H"
 #include "ChialvoSundaresanClosures.H"
+#include "noneFrictionalStress.H"
+#include "mktFieldMap.H"
+#include "mktKeywords.H"
 #include "mathematicalConstants.H"
 #include "fvOptions.H"
 #include "fvm.H"
@@ -68,91 +95,65 @@ namespace
 
 void Foam::RASModels::ChialvoSundaresanModel::readCoeffs()
 {
-    typedef kineticTheoryModels::ChialvoSundaresanCoeffs CSC;
     const dictionary& dict = coeffDict_;
 
     equilibrium_ = dict.getOrDefault<Switch>("equilibrium", false);
     ThetaPressureGradient_ =
         dict.getOrDefault<Switch>("ThetaPressureGradient", false);
+    coeffs_.readConductivityCorrection(dict);
 
-    const word cc = dict.getOrDefault<word>("conductivityCorrection", "none");
-    if (cc == "none")
-    {
-        deltaLambdaTau_ = false;
-    }
-    else if (cc == "deltaTau")
-    {
-        deltaLambdaTau_ = true;
-    }
-    else
-    {
-        CSC::fatal
+    // The packing limit and the onset of the frictional stress model:
+    // required with a frictional stress model (as for kineticTheory),
+    // phic(mu) by default without one
+    const bool frictionless =
+        isA<kineticTheoryModels::frictionalStressModels::none>
         (
-            dict,
-            "conductivityCorrection",
-            "conductivityCorrection " + cc + " is not one of (none deltaTau)"
+            frictionalStressModel_()
         );
-    }
-    coeffs_.setDeltaLambdaTau(deltaLambdaTau_);
+    const std::string withFriction("with a frictionalStressModel, the");
 
-    // The frictional stress model needs alphaMax and alphaMinFriction
-    const word fsm = dict.getOrDefault<word>("frictionalStressModel", "none");
-    if (fsm == "none")
-    {
-        alphaMax_.value() =
-            dict.getOrDefault<scalar>("alphaMax", coeffs_.phic());
-        alphaMinFriction_.value() =
-            dict.getOrDefault<scalar>("alphaMinFriction", alphaMax_.value());
-    }
-    else
-    {
-        alphaMax_.read(dict);
-        alphaMinFriction_.read(dict);
-    }
-    if (!(alphaMax_.value() > 0 && alphaMax_.value() <= 1))
-    {
-        CSC::fatal
+    const mkt::range alphaMaxRange(0, false, 1, true);
+    alphaMax_.value() =
+        frictionless
+      ? mkt::getScalarOrDefault(dict, "alphaMax", coeffs_.phic(), alphaMaxRange)
+      : mkt::getScalar
         (
-            dict,
-            "alphaMax",
-            "alphaMax = " + CSC::toString(alphaMax_.value())
-          + " must be in (0, 1]"
+            dict, "alphaMax", alphaMaxRange, withFriction + " packing limit"
         );
-    }
-    if
+
+    const mkt::range alphaMinFrictionRange
     (
-        !(
-            alphaMinFriction_.value() >= 0
-         && alphaMinFriction_.value() <= alphaMax_.value()
+        0, true, alphaMax_.value(), true, "alphaMax"
+    );
+    alphaMinFriction_.value() =
+        frictionless
+      ? mkt::getScalarOrDefault
+        (
+            dict, "alphaMinFriction", alphaMax_.value(), alphaMinFrictionRange
         )
-    )
-    {
-        CSC::fatal
+      : mkt::getScalar
         (
             dict,
             "alphaMinFriction",
-            "alphaMinFriction = " + CSC::toString(alphaMinFriction_.value())
-          + " must be in [0, alphaMax]"
+            alphaMinFrictionRange,
+            withFriction + " onset of friction"
         );
-    }
 
     residualAlpha_.value() =
-        CSC::readPositive(dict, "residualAlpha", 1e-4, false);
-    if (!(residualAlpha_.value() < 1))
-    {
-        CSC::fatal(dict, "residualAlpha", "residualAlpha must be in [0, 1)");
-    }
-    maxNut_ =
-        dimensionedScalar::getOrDefault("maxNut", dict, dimViscosity, 1000);
-    if (!(maxNut_.value() > 0))
-    {
-        CSC::fatal
+        mkt::getScalarOrDefault
+        (
+            dict, "residualAlpha", 1e-4, mkt::range(0, true, 1, false)
+        );
+    maxNut_.value() =
+        mkt::getScalarOrDefault
         (
             dict,
             "maxNut",
-            "maxNut = " + CSC::toString(maxNut_.value()) + " must be > 0"
+            1000,
+            mkt::range::above(0),
+            dimViscosity,
+            " [m^2/s]"
         );
-    }
 }
 
 
@@ -162,23 +163,16 @@ void Foam::RASModels::ChialvoSundaresanModel::calcGammaDot
 )
 {
     // gammaDot = sqrt(2 dev(D):dev(D))
-    scalarField& gi = gammaDot_.primitiveFieldRef();
-    const symmTensorField& Di = D.primitiveField();
-    forAll(gi, i)
-    {
-        gi[i] = std::sqrt(2.0*magSqr(dev(Di[i])));
-    }
-
-    volScalarField::Boundary& gb = gammaDot_.boundaryFieldRef();
-    forAll(gb, patchi)
-    {
-        scalarField& gp = gb[patchi];
-        const symmTensorField& Dp = D.boundaryField()[patchi];
-        forAll(gp, i)
+    mkt::forEach
+    (
+        mkt::cellsAndFaces,
+        [](scalar& gammaDot, const symmTensor& Di)
         {
-            gp[i] = std::sqrt(2.0*magSqr(dev(Dp[i])));
-        }
-    }
+            gammaDot = std::sqrt(2.0*magSqr(dev(Di)));
+        },
+        gammaDot_,
+        D
+    );
 }
 
 
@@ -188,37 +182,17 @@ Foam::RASModels::ChialvoSundaresanModel::rhoH() const
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
 
-    tmp<volScalarField> trhoH
+    return mkt::fieldMap
     (
-        volScalarField::New
-        (
-            IOobject::groupName("rhoH", phase_.name()),
-            mesh_,
-            dimDensity
-        )
-    );
-    volScalarField& rH = trhoH.ref();
-
-    scalarField& ri = rH.primitiveFieldRef();
-    const scalarField& ai = alpha_.primitiveField();
-    const scalarField& rhoi = rho_.primitiveField();
-    forAll(ri, i)
-    {
-        ri[i] = rhoi[i]*evaluateStatic(c, max(ai[i], 0.0)).H;
-    }
-    volScalarField::Boundary& rb = rH.boundaryFieldRef();
-    forAll(rb, patchi)
-    {
-        scalarField& rp = rb[patchi];
-        const scalarField& ap = alpha_.boundaryField()[patchi];
-        const scalarField& rhop = rho_.boundaryField()[patchi];
-        forAll(rp, i)
+        IOobject::groupName("rhoH", phase_.name()),
+        dimDensity,
+        [&c](const scalar a, const scalar rho)
         {
-            rp[i] = rhop[i]*evaluateStatic(c, max(ap[i], 0.0)).H;
-        }
-    }
-
-    return trhoH;
+            return rho*evaluateStatic(c, max(a, 0.0)).H;
+        },
+        alpha_,
+        rho_
+    );
 }
 
 
@@ -227,12 +201,16 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
 (
     const volScalarField& alpha,
     const volScalarField& da,
-    volScalarField* psCoeff,
-    volScalarField* gammaCoeff
+    volScalarField& psCoeff,
+    volScalarField& gammaCoeff
 )
 {
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
+
+    // the inputs, read only
+    const volScalarField& Theta = Theta_;
+    const volScalarField& gammaDot = gammaDot_;
     const volScalarField& rho = rho_;
 
     tmp<volScalarField> tnuI
@@ -244,64 +222,38 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
             dimViscosity
         )
     );
-    volScalarField& nuI = tnuI.ref();
 
-    const label nPatches = mesh_.boundary().size();
-
-    // patchi = -1: the cells; otherwise the faces of patch patchi
-    for (label patchi = -1; patchi < nPatches; ++patchi)
-    {
-        #define MKT_IN(f) \
-            (patchi < 0 ? f.primitiveField() : f.boundaryField()[patchi])
-        #define MKT_OUT(f) \
-            (patchi < 0 ? f.primitiveFieldRef() : f.boundaryFieldRef()[patchi])
-
-        const scalarField& a = MKT_IN(alpha);
-        const scalarField& T = MKT_IN(Theta_);
-        const scalarField& gd = MKT_IN(gammaDot_);
-        const scalarField& d = MKT_IN(da);
-        const scalarField& r = MKT_IN(rho);
-
-        scalarField& oNuI = MKT_OUT(nuI);
-        scalarField& oLambda = MKT_OUT(lambda_);
-        scalarField& oKappa = MKT_OUT(kappa_);
-        scalarField& oG0 = MKT_OUT(gs0_);
-        scalarField& oChi = MKT_OUT(chi_);
-        scalarField& oPs = MKT_OUT(ps_);
-        scalarField& oGamma = MKT_OUT(Gamma_);
-        scalarField& oJvis = MKT_OUT(Jvis_);
-        scalarField& oNuY = MKT_OUT(nuYield_);
-        scalarField* oPsC = psCoeff ? &MKT_OUT((*psCoeff)) : nullptr;
-        scalarField* oGC = gammaCoeff ? &MKT_OUT((*gammaCoeff)) : nullptr;
-
-        #undef MKT_IN
-        #undef MKT_OUT
-
-        forAll(a, i)
+    mkt::forEach
+    (
+        mkt::cellsAndFaces,
+        [&c]
+        (
+            const scalar a, const scalar T, const scalar gd, const scalar d,
+            const scalar rhoi,
+            scalar& nuI, scalar& lambda, scalar& kappa, scalar& g0,
+            scalar& chi, scalar& ps, scalar& Gamma, scalar& Jvis,
+            scalar& nuYield, scalar& psC, scalar& GammaC
+        )
         {
-            const Static s = evaluateStatic(c, a[i]);
-            const Local l = evaluate(c, s, T[i], gd[i], d[i]);
-            const scalar rhoi = r[i];
+            const Static s = evaluateStatic(c, a);
+            const Local l = evaluate(c, s, T, gd, d);
 
-            oNuI[i] = l.nuInertial;
-            oLambda[i] = l.lambda;
-            oKappa[i] = rhoi*l.kappa;
-            oG0[i] = s.g0;
-            oChi[i] = l.chi;
-            oPs[i] = rhoi*l.pByRho;
-            oGamma[i] = rhoi*l.GammaCoeff*max(T[i], 0.0);
-            oJvis[i] = rhoi*l.JvisByRho;
-            oNuY[i] = l.nuYield;
-            if (oPsC)
-            {
-                (*oPsC)[i] = rhoi*s.H;
-            }
-            if (oGC)
-            {
-                (*oGC)[i] = rhoi*l.GammaCoeff;
-            }
-        }
-    }
+            nuI = l.nuInertial;
+            lambda = l.lambda;
+            kappa = rhoi*l.kappa;
+            g0 = s.g0;
+            chi = l.chi;
+            ps = rhoi*l.pByRho;
+            Gamma = rhoi*l.GammaCoeff*max(T, 0.0);
+            Jvis = rhoi*l.JvisByRho;
+            nuYield = l.nuYield;
+            psC = rhoi*s.H;
+            GammaC = rhoi*l.GammaCoeff;
+        },
+        alpha, Theta, gammaDot, da, rho,
+        tnuI.ref(), lambda_, kappa_, gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_,
+        psCoeff, gammaCoeff
+    );
 
     return tnuI;
 }
@@ -343,7 +295,6 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
     frictionalStressModel_(nullptr),
 
     equilibrium_(false),
-    deltaLambdaTau_(false),
     ThetaPressureGradient_(false),
     alphaMax_("alphaMax", dimless, 1),
     alphaMinFriction_("alphaMinFriction", dimless, 1),
@@ -474,7 +425,10 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
         coeffs_.write(Info);
         Info<< "    equilibrium " << equilibrium_
             << ", conductivityCorrection "
-            << (deltaLambdaTau_ ? "deltaTau" : "none")
+            << coeffs_.conductivityCorrectionNames
+               [
+                   coeffs_.conductivityCorrection()
+               ]
             << ", ThetaPressureGradient " << ThetaPressureGradient_
             << ", alphaMax " << alphaMax_.value()
             << ", alphaMinFriction " << alphaMinFriction_.value()
@@ -556,54 +510,27 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
 {
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
-    const volScalarField& rho = rho_;
 
     // pPrime = rho_s Theta dH/dphi (exact derivative, g0' of Eq. 31)
     tmp<volScalarField> tpPrime
     (
-        volScalarField::New
+        mkt::fieldMap
         (
             IOobject::groupName("pPrime", phase_.name()),
-            mesh_,
-            dimPressure
+            dimPressure,
+            [&c](const scalar a, const scalar T, const scalar rho)
+            {
+                const scalar phi = phiEff(a, c.phiMin);
+                const Radial g =
+                    g0ChialvoSundaresan(phi, c.phic, c.alpha2, c.deltaPhiReg);
+                return rho*max(T, 0.0)*dHdphi(phi, c.e, g.g0, g.g0prime);
+            },
+            alpha_,
+            Theta_,
+            rho_
         )
     );
     volScalarField& pPrime = tpPrime.ref();
-
-    {
-        scalarField& pi = pPrime.primitiveFieldRef();
-        const scalarField& a = alpha_.primitiveField();
-        const scalarField& T = Theta_.primitiveField();
-        const scalarField& r = rho.primitiveField();
-        forAll(pi, i)
-        {
-            const scalar phi = phiEff(a[i], c.phiMin);
-            const Radial g =
-                g0ChialvoSundaresan(phi, c.phic, c.alpha2, c.deltaPhiReg);
-            pi[i] = r[i]*max(T[i], 0.0)*dHdphi(phi, c.e, g.g0, g.g0prime);
-        }
-    }
-
-    volScalarField::Boundary& bpPrime = pPrime.boundaryFieldRef();
-    forAll(bpPrime, patchi)
-    {
-        scalarField& pp = bpPrime[patchi];
-        if (!bpPrime[patchi].coupled())
-        {
-            pp = 0;
-            continue;
-        }
-        const scalarField& a = alpha_.boundaryField()[patchi];
-        const scalarField& T = Theta_.boundaryField()[patchi];
-        const scalarField& r = rho.boundaryField()[patchi];
-        forAll(pp, i)
-        {
-            const scalar phi = phiEff(a[i], c.phiMin);
-            const Radial g =
-                g0ChialvoSundaresan(phi, c.phic, c.alpha2, c.deltaPhiReg);
-            pp[i] = r[i]*max(T[i], 0.0)*dHdphi(phi, c.e, g.g0, g.g0prime);
-        }
-    }
 
     // The enduring-contact part, as in kineticTheory
     tmp<volScalarField> tfpp
@@ -616,11 +543,19 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
         )
     );
     pPrime.primitiveFieldRef() += tfpp().primitiveField();
+
+    // Zero on the non-coupled patches, as in kineticTheory
+    volScalarField::Boundary& bpPrime = pPrime.boundaryFieldRef();
     forAll(bpPrime, patchi)
     {
         if (bpPrime[patchi].coupled())
         {
             bpPrime[patchi] += tfpp().boundaryField()[patchi];
+        }
+        else
+        {
+            scalarField& pp = bpPrime[patchi];
+            pp = 0;
         }
     }
 
@@ -693,7 +628,7 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
 void Foam::RASModels::ChialvoSundaresanModel::correct()
 {
     // Local references
-    volScalarField alpha(max(alpha_, scalar(0)));
+    const volScalarField alpha(max(alpha_, scalar(0)));
     const volScalarField& rho = rho_;
     const surfaceScalarField& alphaRhoPhi = alphaRhoPhi_;
     const volVectorField& U = U_;
@@ -711,20 +646,22 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
 
     calcGammaDot(D);
 
+    // rho_s H and Gamma/Theta, Eq. (50), filled by evaluateClosures
+    volScalarField PsCoeff
+    (
+        volScalarField::New("PsCoeff", mesh_, dimDensity)
+    );
+    volScalarField gammaCoeff
+    (
+        volScalarField::New("gammaCoeff", mesh_, dimDensity/dimTime)
+    );
+
     if (!equilibrium_)
     {
         // Closures at the current Theta
-        volScalarField PsCoeff
-        (
-            volScalarField::New("PsCoeff", mesh_, dimDensity)
-        );
-        volScalarField gammaCoeff
-        (
-            volScalarField::New("gammaCoeff", mesh_, dimDensity/dimTime)
-        );
         tmp<volScalarField> tnuI
         (
-            evaluateClosures(alpha, da, &PsCoeff, &gammaCoeff)
+            evaluateClosures(alpha, da, PsCoeff, gammaCoeff)
         );
         const volScalarField& nuI = tnuI();
 
@@ -786,17 +723,21 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         // Eqs. (29), (30)
         using namespace ChialvoSundaresanClosures;
         const Constants& c = coeffs_.constants();
+        const volScalarField& gammaDot = gammaDot_;
 
-        scalarField& Ti = Theta_.primitiveFieldRef();
-        const scalarField& a = alpha.primitiveField();
-        const scalarField& gd = gammaDot_.primitiveField();
-        const scalarField& d = da.primitiveField();
-        forAll(Ti, i)
-        {
-            const Static s = evaluateStatic(c, a[i]);
-            const scalar gdd = gd[i]*d[i];
-            Ti[i] = M(s)*gdd*gdd;
-        }
+        mkt::forEach
+        (
+            mkt::cells,
+            [&c](scalar& T, const scalar a, const scalar gd, const scalar d)
+            {
+                const scalar gdd = gd*d;
+                T = M(evaluateStatic(c, a))*gdd*gdd;
+            },
+            Theta_,
+            alpha,
+            gammaDot,
+            da
+        );
         Theta_.correctBoundaryConditions();
     }
 
@@ -805,7 +746,10 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
 
     {
         // Closures at the new Theta
-        tmp<volScalarField> tnuI(evaluateClosures(alpha, da, nullptr, nullptr));
+        tmp<volScalarField> tnuI
+        (
+            evaluateClosures(alpha, da, PsCoeff, gammaCoeff)
+        );
 
         nut_ = tnuI() + nuYield_;
 

@@ -1,6 +1,29 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the kineticTheoryModel of OpenFOAM v1912
+    (twoPhaseEulerFoam/phaseCompressibleTurbulenceModels/kineticTheoryModels/
+    kineticTheoryModel):
+    Copyright (C) 2011-2016 OpenFOAM Foundation
+    Copyright (C) 2019 OpenCFD Ltd.
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Class
     Foam::RASModels::ChialvoSundaresanModel
 
@@ -151,9 +174,6 @@ class ChialvoSundaresanModel
             //- Use the algebraic equilibrium temperature M (gammaDot d)^2
             Switch equilibrium_;
 
-            //- Conductivity correction deltaLambda = deltaTau (else 1)
-            bool deltaLambdaTau_;
-
             //- Add the part rho_s H grad(Theta) of grad(p) that the solver's
             //  phase-pressure term pPrime grad(alpha) leaves out
             Switch ThetaPressureGradient_;
@@ -223,15 +243,15 @@ class ChialvoSundaresanModel
         void calcGammaDot(const volSymmTensorField& D);
 
         //- Evaluate the closures at the current Theta: sets lambda_, kappa_,
-        //  gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_, and returns
-        //  nuInertial; psCoeff = rho_s H and gammaCoeff = Gamma/Theta are
-        //  filled if given
+        //  gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_, psCoeff = rho_s H and
+        //  gammaCoeff = Gamma/Theta (cells and patch faces), and returns
+        //  nuInertial
         tmp<volScalarField> evaluateClosures
         (
             const volScalarField& alpha,
             const volScalarField& da,
-            volScalarField* psCoeff,
-            volScalarField* gammaCoeff
+            volScalarField& psCoeff,
+            volScalarField& gammaCoeff
         );
 
         void correctNut()

@@ -1,11 +1,44 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Description
-    Apply a scalar closure cell by cell and face by face to volScalarFields:
-    res[i] = op(f0[i], f1[i], ...) on the internal field and on every patch
-    (patch values from the arguments' patch values, as field algebra would
-    give them). The result has calculated patches.
+    The one loop idiom of the plug-in: a closure evaluated element by element
+    on volFields, on the cells and on the faces of every patch.
+
+      mkt::forEach(where, op, f0, f1, ...)
+          op(f0[i], f1[i], ...) for every cell i and, with where =
+          mkt::cellsAndFaces, for every face i of every patch (the arguments'
+          patch values, as field algebra would give them). Fields passed
+          non-const are passed to op by reference and may be written (the
+          outputs); const fields are read. Fields of any type (scalar,
+          symmTensor, ...) may be mixed.
+
+      mkt::fieldMap(name, dims, op, f0, f1, ...)
+          a new volScalarField (calculated patches) res with
+          res[i] = op(f0[i], f1[i], ...) on the cells and on every patch face.
+
+    Writing a patch value by reference bypasses the patch type: write only
+    into calculated fields on cellsAndFaces (results and diagnostics), and
+    use mkt::cells plus correctBoundaryConditions() for a field with
+    boundary conditions.
 
 SourceFiles
     (header only)
@@ -24,6 +57,100 @@ namespace Foam
 namespace mkt
 {
 
+//- Where an evaluation runs
+enum where
+{
+    cells,              //!< the cells only
+    cellsAndFaces       //!< the cells and the faces of every patch
+};
+
+
+namespace detail
+{
+
+//- The cells' values (patchi < 0) or the faces' values of patch patchi
+template<class Type>
+inline const Field<Type>& part
+(
+    const GeometricField<Type, fvPatchField, volMesh>& f,
+    const label patchi
+)
+{
+    return patchi < 0 ? f.primitiveField() : f.boundaryField()[patchi];
+}
+
+//- The same, writable
+template<class Type>
+inline Field<Type>& part
+(
+    GeometricField<Type, fvPatchField, volMesh>& f,
+    const label patchi
+)
+{
+    if (patchi < 0)
+    {
+        return f.primitiveFieldRef();
+    }
+    return f.boundaryFieldRef()[patchi];
+}
+
+//- op(parts[i]...) for i < n
+template<class Op, class... Parts>
+inline void apply(const label n, const Op& op, Parts&... parts)
+{
+    for (label i = 0; i < n; ++i)
+    {
+        op(parts[i]...);
+    }
+}
+
+//- res = op(args...)
+template<class Op>
+struct assign
+{
+    const Op& op;
+
+    template<class... Args>
+    void operator()(scalar& res, const Args&... args) const
+    {
+        res = op(args...);
+    }
+};
+
+} // End namespace detail
+
+
+//- op(f0[i], fs[i]...) on the cells and, with cellsAndFaces, on the faces
+//  of every patch
+template<class Op, class Field0, class... Fields>
+void forEach(const where w, const Op& op, Field0& f0, Fields&... fs)
+{
+    detail::apply
+    (
+        f0.mesh().nCells(),
+        op,
+        detail::part(f0, -1),
+        detail::part(fs, -1)...
+    );
+
+    if (w == cellsAndFaces)
+    {
+        forAll(f0.boundaryField(), patchi)
+        {
+            detail::apply
+            (
+                f0.boundaryField()[patchi].size(),
+                op,
+                detail::part(f0, patchi),
+                detail::part(fs, patchi)...
+            );
+        }
+    }
+}
+
+
+//- A new volScalarField res = op(f0, fs...), element by element on the cells
+//  and on every patch face
 template<class Op, class... Fields>
 tmp<volScalarField> fieldMap
 (
@@ -35,28 +162,8 @@ tmp<volScalarField> fieldMap
 )
 {
     tmp<volScalarField> tres(volScalarField::New(name, f0.mesh(), dims));
-    volScalarField& res = tres.ref();
 
-    scalarField& ri = res.primitiveFieldRef();
-    forAll(ri, i)
-    {
-        ri[i] = op(f0[i], fs[i]...);
-    }
-
-    volScalarField::Boundary& bres = res.boundaryFieldRef();
-    forAll(bres, patchi)
-    {
-        scalarField& rp = bres[patchi];
-        forAll(rp, i)
-        {
-            rp[i] =
-                op
-                (
-                    f0.boundaryField()[patchi][i],
-                    fs.boundaryField()[patchi][i]...
-                );
-        }
-    }
+    forEach(cellsAndFaces, detail::assign<Op>{op}, tres.ref(), f0, fs...);
 
     return tres;
 }

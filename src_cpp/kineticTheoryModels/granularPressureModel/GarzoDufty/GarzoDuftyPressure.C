@@ -1,10 +1,31 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the granularPressureModels of OpenFOAM v1912
+    (kineticTheoryModels/granularPressureModel):
+    Copyright (C) 2011-2015 OpenFOAM Foundation
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #include "GarzoDuftyPressure.H"
 #include "ChialvoSundaresanClosures.H"
-#include "ChialvoSundaresanCoeffs.H"
 #include "mktFieldMap.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -27,39 +48,6 @@ namespace granularPressureModels
 }
 }
 }
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::kineticTheoryModels::granularPressureModels::GarzoDufty::readCoeffs()
-{
-    ChialvoSundaresanCoeffs::readE(dict_);
-    phiMin_ =
-        ChialvoSundaresanCoeffs::readPhiMin
-        (
-            dict_.optionalSubDict("ChialvoSundaresanCoeffs")
-        );
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::kineticTheoryModels::granularPressureModels::GarzoDufty::GarzoDufty
-(
-    const dictionary& dict
-)
-:
-    granularPressureModel(dict),
-    phiMin_(1e-6)
-{
-    readCoeffs();
-}
-
-
-// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
-
-Foam::kineticTheoryModels::granularPressureModels::GarzoDufty::~GarzoDufty()
-{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -116,13 +104,6 @@ granularPressureCoeffPrime
         },
         alpha1, g0, g0prime, rho1
     );
-}
-
-
-bool Foam::kineticTheoryModels::granularPressureModels::GarzoDufty::read()
-{
-    readCoeffs();
-    return true;
 }
 
 

@@ -1,10 +1,29 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the radialModels of OpenFOAM v1912 (kineticTheoryModels/radialModel):
+    Copyright (C) 2011-2015 OpenFOAM Foundation
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #include "ChialvoSundaresanRadial.H"
-#include "ChialvoSundaresanClosures.H"
-#include "mktFieldMap.H"
 #include "mktFamily.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -36,7 +55,7 @@ Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::ChialvoSundaresan
     const dictionary& dict
 )
 :
-    radialModel(dict),
+    mkt::radialModel(dict),
     coeffs_(dict.subDict(typeName + "Coeffs"), dict)
 {
     Info<< "    ChialvoSundaresan radial model (" MKT_FAMILY_NAME "):" << nl;
@@ -44,65 +63,22 @@ Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::ChialvoSundaresan
 }
 
 
-// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
-
-Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::~ChialvoSundaresan()
-{}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::volScalarField>
-Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::g0
+Foam::ChialvoSundaresanClosures::Radial
+Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::radial
 (
-    const volScalarField& alpha,
-    const dimensionedScalar& alphaMinFriction,
-    const dimensionedScalar& alphaMax
+    const scalar alpha
 ) const
 {
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
 
-    return mkt::fieldMap
-    (
-        "g0ChialvoSundaresan",
-        dimless,
-        [&c](scalar a)
-        {
-            return g0ChialvoSundaresan
-            (
-                phiEff(a, c.phiMin), c.phic, c.alpha2, c.deltaPhiReg
-            ).g0;
-        },
-        alpha
-    );
-}
-
-
-Foam::tmp<Foam::volScalarField>
-Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::g0prime
-(
-    const volScalarField& alpha,
-    const dimensionedScalar& alphaMinFriction,
-    const dimensionedScalar& alphaMax
-) const
-{
-    using namespace ChialvoSundaresanClosures;
-    const Constants& c = coeffs_.constants();
-
-    return mkt::fieldMap
-    (
-        "g0primeChialvoSundaresan",
-        dimless,
-        [&c](scalar a)
-        {
-            return g0ChialvoSundaresan
-            (
-                phiEff(a, c.phiMin), c.phic, c.alpha2, c.deltaPhiReg
-            ).g0prime;
-        },
-        alpha
-    );
+    return
+        g0ChialvoSundaresan
+        (
+            phiEff(alpha, c.phiMin), c.phic, c.alpha2, c.deltaPhiReg
+        );
 }
 
 

@@ -1,6 +1,26 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the radialModels of OpenFOAM v1912 (kineticTheoryModels/radialModel):
+    Copyright (C) 2011-2015 OpenFOAM Foundation
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Class
     Foam::kineticTheoryModels::radialModels::ChialvoSundaresan
 
@@ -48,7 +68,7 @@ SourceFiles
 #ifndef mktChialvoSundaresanRadial_H
 #define mktChialvoSundaresanRadial_H
 
-#include "radialModel.H"
+#include "mktRadialModel.H"
 #include "ChialvoSundaresanCoeffs.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -66,7 +86,7 @@ namespace radialModels
 
 class ChialvoSundaresan
 :
-    public radialModel
+    public mkt::radialModel
 {
     // Private data
 
@@ -87,24 +107,13 @@ public:
 
 
     //- Destructor
-    virtual ~ChialvoSundaresan();
+    virtual ~ChialvoSundaresan() = default;
 
 
     // Member Functions
 
-        tmp<volScalarField> g0
-        (
-            const volScalarField& alpha,
-            const dimensionedScalar& alphaMinFriction,
-            const dimensionedScalar& alphaMax
-        ) const;
-
-        tmp<volScalarField> g0prime
-        (
-            const volScalarField& alpha,
-            const dimensionedScalar& alphaMinFriction,
-            const dimensionedScalar& alphaMax
-        ) const;
+        //- g0 and g0', Eq. (31), at phi = max(min(alpha, 1), phiMin)
+        ChialvoSundaresanClosures::Radial radial(const scalar alpha) const;
 
         virtual bool read();
 };

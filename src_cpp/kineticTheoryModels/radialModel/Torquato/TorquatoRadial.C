@@ -1,11 +1,30 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the radialModels of OpenFOAM v1912 (kineticTheoryModels/radialModel):
+    Copyright (C) 2011-2015 OpenFOAM Foundation
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #include "TorquatoRadial.H"
-#include "ChialvoSundaresanClosures.H"
-#include "ChialvoSundaresanCoeffs.H"
-#include "mktFieldMap.H"
+#include "mktKeywords.H"
 #include "mktFamily.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -34,35 +53,26 @@ namespace radialModels
 
 void Foam::kineticTheoryModels::radialModels::Torquato::readCoeffs()
 {
-    typedef kineticTheoryModels::ChialvoSundaresanCoeffs CSC;
-
     const dictionary& coeffs = dict_.optionalSubDict(typeName + "Coeffs");
 
-    phic_ = dimensionedScalar::getOrDefault("phic", coeffs, dimless, 0.636)
-        .value();
-    if (!(phic_ > 0 && phic_ < 1))
-    {
-        CSC::fatal
+    phic_ =
+        mkt::getScalarOrDefault
         (
-            coeffs,
-            "phic",
-            "phic = " + CSC::toString(phic_) + " must be in (0, 1)"
+            coeffs, "phic", 0.636, mkt::range(0, false, 1, false)
         );
-    }
-    deltaPhiReg_ = CSC::readDeltaPhiReg(coeffs, phic_);
-    phif_ = dimensionedScalar::getOrDefault("phif", coeffs, dimless, 0.49)
-        .value();
-    if (!(phif_ > 0 && phif_ < phic_ - deltaPhiReg_))
-    {
-        CSC::fatal
+    deltaPhiReg_ = mkt::readDeltaPhiReg(coeffs, phic_, "phic");
+    phif_ =
+        mkt::getScalarOrDefault
         (
             coeffs,
             "phif",
-            "phif = " + CSC::toString(phif_)
-          + " must be in (0, phic - deltaPhiReg)"
+            0.49,
+            mkt::range
+            (
+                0, false, phic_ - deltaPhiReg_, false, "phic - deltaPhiReg"
+            )
         );
-    }
-    phiMin_ = CSC::readPhiMin(coeffs);
+    phiMin_ = mkt::readPhiMin(coeffs);
 }
 
 
@@ -73,7 +83,7 @@ Foam::kineticTheoryModels::radialModels::Torquato::Torquato
     const dictionary& dict
 )
 :
-    radialModel(dict),
+    mkt::radialModel(dict),
     phic_(0.636),
     phif_(0.49),
     deltaPhiReg_(1e-3),
@@ -87,61 +97,17 @@ Foam::kineticTheoryModels::radialModels::Torquato::Torquato
 }
 
 
-// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
-
-Foam::kineticTheoryModels::radialModels::Torquato::~Torquato()
-{}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::volScalarField>
-Foam::kineticTheoryModels::radialModels::Torquato::g0
+Foam::ChialvoSundaresanClosures::Radial
+Foam::kineticTheoryModels::radialModels::Torquato::radial
 (
-    const volScalarField& alpha,
-    const dimensionedScalar& alphaMinFriction,
-    const dimensionedScalar& alphaMax
+    const scalar alpha
 ) const
 {
     using namespace ChialvoSundaresanClosures;
-    const scalar phic = phic_, phif = phif_, dphi = deltaPhiReg_;
-    const scalar phiMin = phiMin_;
 
-    return mkt::fieldMap
-    (
-        "g0Torquato",
-        dimless,
-        [=](scalar a)
-        {
-            return g0Torquato(phiEff(a, phiMin), phic, phif, dphi).g0;
-        },
-        alpha
-    );
-}
-
-
-Foam::tmp<Foam::volScalarField>
-Foam::kineticTheoryModels::radialModels::Torquato::g0prime
-(
-    const volScalarField& alpha,
-    const dimensionedScalar& alphaMinFriction,
-    const dimensionedScalar& alphaMax
-) const
-{
-    using namespace ChialvoSundaresanClosures;
-    const scalar phic = phic_, phif = phif_, dphi = deltaPhiReg_;
-    const scalar phiMin = phiMin_;
-
-    return mkt::fieldMap
-    (
-        "g0primeTorquato",
-        dimless,
-        [=](scalar a)
-        {
-            return g0Torquato(phiEff(a, phiMin), phic, phif, dphi).g0prime;
-        },
-        alpha
-    );
+    return g0Torquato(phiEff(alpha, phiMin_), phic_, phif_, deltaPhiReg_);
 }
 
 

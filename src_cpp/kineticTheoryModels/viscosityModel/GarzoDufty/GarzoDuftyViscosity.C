@@ -1,10 +1,30 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the viscosityModels of OpenFOAM v1912 (kineticTheoryModels/viscosityModel):
+    Copyright (C) 2011-2015 OpenFOAM Foundation
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #include "GarzoDuftyViscosity.H"
 #include "ChialvoSundaresanClosures.H"
-#include "ChialvoSundaresanCoeffs.H"
 #include "mktFieldMap.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -21,39 +41,6 @@ namespace viscosityModels
 }
 }
 }
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::kineticTheoryModels::viscosityModels::GarzoDufty::readCoeffs()
-{
-    ChialvoSundaresanCoeffs::readE(dict_);
-    phiMin_ =
-        ChialvoSundaresanCoeffs::readPhiMin
-        (
-            dict_.optionalSubDict("ChialvoSundaresanCoeffs")
-        );
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::kineticTheoryModels::viscosityModels::GarzoDufty::GarzoDufty
-(
-    const dictionary& dict
-)
-:
-    viscosityModel(dict),
-    phiMin_(1e-6)
-{
-    readCoeffs();
-}
-
-
-// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
-
-Foam::kineticTheoryModels::viscosityModels::GarzoDufty::~GarzoDufty()
-{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -83,13 +70,6 @@ Foam::kineticTheoryModels::viscosityModels::GarzoDufty::nu
         },
         alpha1, Theta, g0, da
     );
-}
-
-
-bool Foam::kineticTheoryModels::viscosityModels::GarzoDufty::read()
-{
-    readCoeffs();
-    return true;
 }
 
 

@@ -1,6 +1,26 @@
 /*---------------------------------------------------------------------------*\
     mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the viscosityModels of OpenFOAM v1912 (kineticTheoryModels/viscosityModel):
+    Copyright (C) 2011-2015 OpenFOAM Foundation
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 Class
     Foam::kineticTheoryModels::viscosityModels::GarzoDufty
 
@@ -36,6 +56,7 @@ SourceFiles
 #define mktGarzoDuftyViscosity_H
 
 #include "viscosityModel.H"
+#include "GarzoDuftyModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,17 +73,8 @@ namespace viscosityModels
 
 class GarzoDufty
 :
-    public viscosityModel
+    public mkt::GarzoDuftyModel<viscosityModel>
 {
-    // Private data
-
-        //- Floor of phi inside the closure
-        scalar phiMin_;
-
-        //- Read and check the coefficients
-        void readCoeffs();
-
-
 public:
 
     //- Runtime type information
@@ -72,11 +84,11 @@ public:
     // Constructors
 
         //- Construct from the kineticTheoryCoeffs dictionary
-        GarzoDufty(const dictionary& dict);
+        using mkt::GarzoDuftyModel<viscosityModel>::GarzoDuftyModel;
 
 
     //- Destructor
-    virtual ~GarzoDufty();
+    virtual ~GarzoDufty() = default;
 
 
     // Member Functions
@@ -90,8 +102,6 @@ public:
             const volScalarField& da,
             const dimensionedScalar& e
         ) const;
-
-        virtual bool read();
 };
 
 

@@ -1,5 +1,28 @@
 /*---------------------------------------------------------------------------*\
-    mkt: inclinedChute tutorial -- see phaseAccelerationSource.H
+    mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+    Derived from the fvOptions of OpenFOAM v1912 (src/fvOptions,
+    buoyancyForce):
+    Copyright (C) 2015-2017 OpenFOAM Foundation
+    Copyright (C) 2018 OpenCFD Ltd.
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt, derived from OpenFOAM.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
 \*---------------------------------------------------------------------------*/
 
 #include "phaseAccelerationSource.H"
