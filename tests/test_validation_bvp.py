@@ -219,3 +219,21 @@ def test_chute_records_read_dem(tmp_path):
         assert abs(by[("paper", q)].rel_error) < 1e-6, q
     assert abs(by[("paper", "T_core")].rel_error) < 5e-3     # bin centres vs the core mean
     assert by[("paper", "flows")].prediction == 1.0 and by[("stock", "flows")].prediction == 0.0
+
+
+def test_couette_body_force(paper):
+    """A body force rho_s phi a along the flow (the chute's along-slope gravity):
+    the shear stress the closures give falls as d tau/dz = -rho_s phi a, and the wall fluxes
+    balance the net dissipation; a = 0 is the plain gap (negative control)."""
+    a = 0.6
+    pr = bvp.couette(paper, H, U, 0.3, Theta_wall=0.0015, balance="phi", acceleration=a,
+                     tol=1e-7)
+    dtau = np.gradient(pr.tau, pr.z, edge_order=2)
+    assert np.allclose(dtau, -paper.rho_s * pr.phi * a, rtol=1e-6)
+    assert pr.tau[0] - pr.tau[-1] == pytest.approx(paper.rho_s * a * 0.3 * H, rel=1e-9)
+    net = np.trapezoid(pr.Gamma - pr.Jvis, pr.z)
+    assert pr.q[-1] - pr.q[0] == pytest.approx(net, rel=1e-4)
+    plain = bvp.couette(paper, H, U, 0.3, Theta_wall=0.0015, balance="phi", tol=1e-7)
+    assert np.ptp(plain.tau) / plain.tau.mean() < 1e-10
+    with pytest.raises(ValueError, match="acceleration = nan"):
+        bvp.couette(paper, H, U, 0.3, acceleration=float("nan"))

@@ -357,8 +357,13 @@ def _check_phi_mean(mat: Material, phi_mean: float) -> None:
 
 def couette(mat: Material, h: float, U: float, phi_mean: float,
             Theta_wall: float | None = None, *, balance: Literal["p", "phi"] = "p",
-            n: int = 101, tol: float = 1e-9, max_nodes: int = 20000) -> Profile:
+            acceleration: float = 0.0, n: int = 101, tol: float = 1e-9,
+            max_nodes: int = 20000) -> Profile:
     """Plane Couette flow between walls at z = 0 (−U) and z = h (+U).
+
+    ``acceleration`` a (m/s²): a body force ρs φ a along +x on the particles (the
+    along-slope gravity g sinθ of a chute), so dτ/dz = −ρs φ a and
+    τ(z) = τ(0) − ρs a ∫_0^z φ dz′ (τ must stay positive across the gap).
 
     ``Theta_wall`` None: zero-flux walls (the solution is homogeneous shear,
     :func:`couette_homogeneous`, which the BVP reproduces); a value (m²/s²): Θ fixed
@@ -372,15 +377,19 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
         raise ValueError(f"balance = {balance!r} must be 'p' or 'phi'")
     if Theta_wall is not None:
         _positive("Theta_wall", Theta_wall)
+    if not (isinstance(acceleration, (int, float)) and math.isfinite(acceleration)):
+        raise ValueError(f"acceleration = {acceleration!r} must be a finite number (m/s^2)")
     hom = couette_homogeneous(mat, h, U, phi_mean)
     T0, P0, tau0 = float(hom.Theta[0]), float(hom.p[0]), float(hom.tau[0])
     k0 = float(hom.kappa[0])
     q0 = k0 * T0 / h            # flux scale
     s = np.linspace(0.0, 1.0, n)
 
-    def fields(y, par):
+    def fields(s, y, par):
         T = np.maximum(y[1], 1e-12) * T0
-        tau = par[-1] * tau0
+        # ∫_0^z φ = φ̄ h m (balance p) or φ̄ z (φ uniform)
+        content = phi_mean * h * (y[3] if balance == "p" else s)
+        tau = par[-1] * tau0 - mat.rho_s * acceleration * content
         if balance == "p":
             phi = phi_from_p(mat, par[0] * P0, T)
         else:
@@ -390,7 +399,7 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
         return T, phi, gd, lc
 
     def rhs(s, y, par):
-        T, phi, gd, lc = fields(y, par)
+        T, phi, gd, lc = fields(s, y, par)
         du = gd * h / U
         dT = (y[2] * q0) / lc.kappa * h / T0
         dq = (lc.Gamma - lc.Jvis) * h / q0
@@ -418,14 +427,16 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
         # a first guess with the wall value blended in near the walls
         w = np.exp(-np.minimum(s, 1 - s) * 10)
         y0[1] = (1 - w) + w * Theta_wall / T0
+    if acceleration != 0.0:
+        par0[-1] = 1.0 + 0.5 * mat.rho_s * acceleration * phi_mean * h / tau0
     sol = solve_bvp(rhs, bc, s, np.vstack(y0), p=np.array(par0), tol=tol,
                     max_nodes=max_nodes)
     if not sol.success:
         raise NoSolution(f"couette BVP did not converge: {sol.message}")
     z = sol.x * h
-    T, phi, gd, _ = fields(sol.y, sol.p)
+    T, phi, gd, _ = fields(sol.x, sol.y, sol.p)
     info = {"h": h, "U": U, "phi_mean": phi_mean, "Theta_wall": Theta_wall,
-            "balance": balance, "method": "solve_bvp", "tol": tol, "nodes": int(z.size),
+            "balance": balance, "acceleration": acceleration, "method": "solve_bvp", "tol": tol, "nodes": int(z.size),
             "max_rms_residual": float(np.max(sol.rms_residuals)),
             "e": mat.e, "mu": mat.mu, "d": mat.d, "rho_s": mat.rho_s}
     return _finish("couette", mat, z, sol.y[0] * U, T, phi, gd, sol.y[2] * q0, info)

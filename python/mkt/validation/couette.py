@@ -237,8 +237,11 @@ e = 0.9, μ = 0.5, wall Θ half the homogeneous value (colder walls: Θ boundary
 def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
                 theta_pressure_gradient: bool = False, end_time: float = 3.0,
                 delta_t: float = 2e-3, workdir: Path | None = None,
-                progress: bool = True) -> dict[str, Any]:
+                progress: bool = True, acceleration: float = 0.0) -> dict[str, Any]:
     """Run the 1-D OpenFOAM Couette on meshes ``ns``; the errors against the BVP.
+
+    ``acceleration`` (m/s²): a body force along the flow on the particles (the chute's
+    along-slope gravity; phaseAcceleration fvOption), τ then falls linearly across the gap.
 
     twoPhaseEulerFoam has no momentum predictor: each pressure corrector is one Jacobi
     sweep of the viscous term, and a steady state needs ~N² sweeps, so the case uses
@@ -260,11 +263,12 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
                                Theta_wall=Tw, e=s["e"], mu=s["mu"], variant=variant,
                                end_time=end_time, delta_t=delta_t, write_interval=0.5,
                                theta_pressure_gradient=theta_pressure_gradient,
-                               n_correctors=max(1, int(n) // 12))
+                               n_correctors=max(1, int(n) // 12), acceleration=acceleration)
         if prof is None:
             prof = bvp.couette(m, s["h"], s["U"], s["phi_mean"], Theta_wall=Tw,
-                               balance=c.balance, tol=1e-10)
-        case = workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}_n{n}"
+                               balance=c.balance, acceleration=acceleration, tol=1e-10)
+        acc = f"_a{acceleration:g}" if acceleration else ""
+        case = workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}{acc}_n{n}"
         t0 = time.monotonic()
         foam1d.write_case(case, c, initial)
         wall = foam1d.run_case(case)
@@ -286,7 +290,9 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
         for r, o in zip(rows, orders):
             r.setdefault("order", {})[q] = o
     return {"label": f"{variant}, ThetaPressureGradient {'on' if theta_pressure_gradient else 'off'}"
-                     f" (BVP balance '{'p' if theta_pressure_gradient and variant != 'stock' else 'phi'}')",
+                     f" (BVP balance '{'p' if theta_pressure_gradient and variant != 'stock' else 'phi'}')"
+                     + (f", body force {acceleration:g} m/s2" if acceleration else ""),
+            "acceleration": acceleration,
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
             "Theta_wall": Tw, "set": s, "end_time": end_time, "delta_t": delta_t,
             "initial": "homogeneous state on the first mesh, then the previous mesh's steady state",
@@ -318,7 +324,8 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
             for q in ("u", "Theta", "phi"):
                 state = {"N": r["n"], "phi": s["set"]["phi_mean"], "e": s["set"]["e"],
                          "mu": s["set"]["mu"], "H": s["set"]["h"] / 1e-3,
-                         "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off"}
+                         "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off",
+                         "acceleration": s.get("acceleration", 0.0)}
                 recs.append(Record(CASE, f"openfoam-{s['variant']}", f"{q}_vs_bvp", state,
                                    None, None, r["err"][q], r["err"][q]))
     return recs

@@ -77,6 +77,9 @@ class CouetteCase:
     write_interval: float = 1.0
     theta_pressure_gradient: bool = True
     n_correctors: int = 1
+    acceleration: float = 0.0
+    """Body acceleration (m/s²) along +x on the particles (``phaseAcceleration`` fvOption
+    of platform/lib, as the inclinedChute tutorial's along-slope gravity)."""
     """PIMPLE nCorrectors: twoPhaseEulerFoam has no momentum predictor, so each
     corrector is one Jacobi sweep of the (implicit-in-name) viscous term."""
 
@@ -193,8 +196,24 @@ def write_case(case: Path, c: CouetteCase, initial: dict[str, np.ndarray] | None
     _write(case / "constant" / "g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 0);",
            "uniformDimensionedVectorField")
     _write(case / "constant" / "turbulenceProperties.particles", _turbulence(c, mat.params))
-    lib = REPO / "platform" / "lib" / "libmktKineticTheoryModels.so"
-    libs = f'libs ("{lib}");' if c.variant != "stock" else ""
+    plat = REPO / "platform" / "lib"
+    names = [] if c.variant == "stock" else [plat / "libmktKineticTheoryModels.so"]
+    if c.acceleration != 0.0:
+        names.append(plat / "libmktPhaseAcceleration.so")
+        _write(case / "constant" / "fvOptions", f"""\
+bodyForce
+{{
+    type            phaseAcceleration;
+    active          yes;
+    selectionMode   all;
+    phaseAccelerationCoeffs
+    {{
+        fields          (U.particles);
+        acceleration    ({float(c.acceleration)!r} 0 0);
+    }}
+}}
+""")
+    libs = ("libs (" + " ".join(f'"{x}"' for x in names) + ");") if names else ""
     _write(case / "system" / "controlDict", f"""\
 application     twoPhaseEulerFoam;
 {libs}
