@@ -17,7 +17,7 @@ the stock bed) is the ODE "with the same time discretisation"; the closed form
 (refinement study).
 
 The gas does not matter: its viscosity is the tutorial's 1e-12 Pa s, so K = 18 μg φ/d²
-(SchillerNaumann at Re → 0) ≈ 5e-6 φ kg/(m³ s) and 3K/gammaCoeff ≤ 1e-10 (printed as
+(SchillerNaumann at Re → 0) ≈ 2e-5 φ kg/(m³ s) and 3K/gammaCoeff ≤ 2e-9 (stored as
 ``drag_over_dissipation``); the ODE carries the term anyway.
 
 Drag-only relaxation: e = 1, μ = 0 (no dissipation in either model) and μg = 1e-3 Pa s:
