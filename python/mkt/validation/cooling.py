@@ -22,6 +22,10 @@ solution is Haff's law
 * ``GD``     Garzó–Dufty, Eq. (3): K of Eq. (6) with the Carnahan–Starling g0 and the real
              e (the engine-sanity reference for frictionless DEM; equal to stock with
              radialModel CarnahanStarling);
+* ``shearRatio`` Table I with the paper's constants and ``shearCorrection shearRatio``
+             (docs/model.md, "Unsheared states", beyond the paper): at γ̇ = 0 the shear
+             ratio r is 0, so Γ = (ρs/d) K′ T^(3/2) with eeff, δΓ = 1 and Torquato's g0
+             (φf = 0.49, φc(μ)) — from mkt.model.source_terms;
 * ``GD_eeff`` Garzó–Dufty with the effective restitution eeff = e − f(μ) of Eq. (22)
              (paper's fA, fB) and the CS g0: K′/(3φ) with δΓ = 1 — the limit an unsheared,
              dilute gas should approach if eeff captures friction (not a model of the
@@ -46,7 +50,7 @@ from ..params import load as load_params
 from .records import Record
 
 CASE = "cooling"
-MODELS = ("paper", "refit", "stock", "GD", "GD_eeff")
+MODELS = ("paper", "refit", "stock", "GD", "GD_eeff", "shearRatio")
 REFIT_FILE = REPO_ROOT / "dem_calibration" / "fit" / "params.json"
 DATA_DIR = REPO_ROOT / "dem_calibration" / "data" / "validation" / "cooling"
 FIGURE_DIR = REPO_ROOT / "docs" / "figures" / "validation"
@@ -67,6 +71,10 @@ def Gamma(name: str, phi: float, T: float, e: float, mu: float, d: float = 1.0,
     """Dissipation rate Γ [W/m³] of model ``name`` at γ̇ = 0 (module doc)."""
     if name in ("paper", "refit"):
         st = model.source_terms(phi, T, 0.0, e, mu, d, rho_s, params_for(name))
+        return float(st.Gamma)
+    if name == "shearRatio":
+        st = model.source_terms(phi, T, 0.0, e, mu, d, rho_s, DEFAULT,
+                                shearCorrection="shearRatio")
         return float(st.Gamma)
     if name == "GD":
         return float(rho_s / d * model.K(phi, e, model.g_CS(phi)) * T ** 1.5)
@@ -140,11 +148,12 @@ def haff_gd_check(recs: list[Record], phi_max: float = 0.3, tol: float = 0.05
 
 
 # ---------------------------------------------------------------------------- figures
-_COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0", "GD_eeff": "C4"}
+_COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0", "GD_eeff": "C4",
+           "shearRatio": "C5"}
 
 
 def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
-    """s* against φ per (e, μ): DEM ± 2 se beside the four models."""
+    """s* against φ per (e, μ): DEM ± 2 se beside the models."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
