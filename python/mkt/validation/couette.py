@@ -205,7 +205,7 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
     for k, series in enumerate(conv.get("series", [])):
         ns = [r["n"] for r in series["rows"]]
         for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
-            ax.loglog(ns, [r["err"][q] for r in series["rows"]], mk + ("-" if k == 0 else "--"),
+            ax.loglog(ns, [r["err"][q] for r in series["rows"]], mk + ("-", "--", "-.", ":")[k % 4],
                       color={"u": "C0", "Theta": "C1", "phi": "C2"}[q],
                       label=f"{series['label']}: {q}")
     if conv.get("series"):
@@ -221,7 +221,7 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
         ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("cells across the gap N")
     ax.set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
-    ax.legend(fontsize=6)
+    ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     ax.set_title("1-D Couette: OpenFOAM vs the mkt.model BVP", fontsize=9)
     out = save_figure(fig, path)
     plt.close(fig)
@@ -358,15 +358,17 @@ def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> l
 
 def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR,
         foam: bool = True) -> list[Record]:
-    """The OpenFOAM verification series (paper N = 25…400, stock N = 25…200: ~15 min on
-    two loaded cores), then :func:`report`.
+    """The OpenFOAM verification series (paper N = 25…400, stock N = 25…200, paper with
+    a body force 0.6 m/s² N = 25…200: ~40 min on two loaded cores), then :func:`report`.
 
     The DEM Couette campaign is run by ``mkt dem`` (dem_calibration/campaigns); this
     uses whatever results it has committed.
     """
     if foam:
         series = [verify_foam(variant="paper", progress=progress),
-                  verify_foam(ns=(25, 50, 100, 200), variant="stock", progress=progress)]
+                  verify_foam(ns=(25, 50, 100, 200), variant="stock", progress=progress),
+                  verify_foam(ns=(25, 50, 100, 200), variant="paper", acceleration=0.6,
+                              progress=progress)]
         save_convergence(series)
     return report(figures=figures)
 
