@@ -21,7 +21,8 @@ normal load at the surface (p_top > 0) because Θ → 0 at a free surface.
 The model layer carries the DEM layer's weight (``derived.weight_pressure``): its depth
 is weight/(φθ cosθ); the Froude number uses h_count as the DEM's definition does.
 
-Quantities: ``flows`` (1 steady flow, 0 no steady flow: DEM 1 for state steady),
+Quantities: ``flows`` (1 steady flow, 0 no steady flow: DEM 1 for state steady, 0 for
+stopped or accelerating, no DEM value for runs not settled),
 ``phi_core`` (middle half of the layer), ``u_mean`` (√(gd)), ``froude``, ``T_core``
 (g d), ``theta_stop`` (degrees, against the DEM bracket of the stopping angle at each
 depth where one exists).
@@ -78,7 +79,9 @@ def dem_values(res: dict[str, Any]) -> dict[str, tuple[float, float | None]]:
     """DEM quantities: flows, u_mean, froude, and core φ, T (middle half of the layer
     above the base plane z = 1 d, layer depth = the file's thickness or h_count)."""
     out: dict[str, tuple[float, float | None]] = {}
-    out["flows"] = (1.0 if res.get("state") == "steady" else 0.0, None)
+    st = res.get("state")
+    if st in ("steady", "stopped", "accelerating"):   # no verdict for others (not settled)
+        out["flows"] = (1.0 if st == "steady" else 0.0, None)
     u = (res.get("global") or {}).get("u")
     if u:
         out["u_mean"] = (float(u["mean"]), float(u.get("sem") or 0.0))
