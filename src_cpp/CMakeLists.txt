@@ -3,9 +3,11 @@
 # This file is part of mkt (GPL-3.0-or-later: see LICENSE at the repository root).
 # Debian build of OpenFOAM v1912.
 #
-# Builds two libraries from the same sources, one per Euler-Euler solver family:
+# Builds three libraries from the same sources, one per Euler-Euler solver family:
 #   libmktKineticTheoryModels.so          twoPhaseEulerFoam
 #   libmktReactingKineticTheoryModels.so  reactingTwoPhaseEulerFoam
+#   libmktMultiphaseKineticTheoryModels.so reactingMultiphaseEulerFoam
+#                                         (multiphase/mktMultiphase.cmake)
 # and the phaseAcceleration fvOption, libmktPhaseAcceleration.so (any solver).
 # All are installed to <prefix>/lib (the project's setup uses prefix = platform/).
 #
@@ -197,3 +199,6 @@ target_link_libraries(mktPhaseAcceleration PRIVATE
 install(TARGETS mktPhaseAcceleration LIBRARY DESTINATION lib COMPONENT mktPlugin)
 
 add_subdirectory(applications)
+
+# the reactingMultiphaseEulerFoam family (N phases): libmktMultiphaseKineticTheoryModels.so
+include(${CMAKE_CURRENT_SOURCE_DIR}/multiphase/mktMultiphase.cmake)

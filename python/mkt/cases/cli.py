@@ -58,6 +58,22 @@ def _cmd_report(args: argparse.Namespace) -> int:
         chute_report(run, out, time=args.time, compare=args.compare, tail=args.tail)
         print(f"report: {out}")
         return 0
+    if info.kind == "multiphaseBed":
+        from .multiphase import multiphase_report
+
+        if args.time is not None or args.compare or args.pool:
+            raise ValueError("--time, --compare and --pool are not options of the N-phase "
+                             "bed report")
+        summary = multiphase_report(run, out, args.t_start)
+        print(f"{args.name}: phases {', '.join(summary['phases'])}; dp/W (t >= "
+              f"{summary['t_start_average']:g} s) = {summary['dp_over_weight_mean']}; "
+              "volume drift " + ", ".join(f"{k} {v:.2e}" for k, v in
+                                          summary["volume_drift_rel"].items()))
+        if "segregation_index" in summary:
+            print(f"  segregation index S at the last write: "
+                  f"{summary['segregation_index']['S'][-1]:.4f}")
+        print(f"report: {out}")
+        return 0
     if info.kind != "bed":
         raise ValueError(f"case {args.name!r} ({info.kind}) has no report; see its README")
     if args.time is not None:

@@ -28,7 +28,7 @@ __all__ = ["CaseInfo", "CASES", "TUTORIALS", "case_info", "run_case"]
 @dataclass(frozen=True)
 class CaseInfo:
     name: str
-    kind: str          # "bed", "shear" or "chute"
+    kind: str          # "bed", "multiphaseBed", "shear" or "chute"
     description: str
 
 
@@ -39,6 +39,11 @@ CASES: dict[str, CaseInfo] = {
                                           "the same bed with stock kineticTheory"),
     "reactingFluidisedBed": CaseInfo("reactingFluidisedBed", "bed",
                                      "the bed with reactingTwoPhaseEulerFoam, new model"),
+    "multiphaseFluidisedBed": CaseInfo("multiphaseFluidisedBed", "multiphaseBed",
+                                       "the reacting bed's solids as two identical phases, "
+                                       "reactingMultiphaseEulerFoam"),
+    "binaryFluidisedBed": CaseInfo("binaryFluidisedBed", "multiphaseBed",
+                                   "binary bed, 300 and 600 um, reactingMultiphaseEulerFoam"),
     "homogeneousShear": CaseInfo("homogeneousShear", "shear",
                                  "periodic simple-shear box of the verification"),
     "inclinedChute": CaseInfo("inclinedChute", "chute",

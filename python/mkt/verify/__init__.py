@@ -66,10 +66,12 @@ class Outcome:
 
 def _families(family: str) -> list[str]:
     if family == "both":
+        return ["twoPhaseEuler", "reacting"]
+    if family == "all":
         return list(runner.FAMILIES)
     if family not in runner.FAMILIES:
         raise ValueError(f"--family = {family!r} must be one of "
-                         f"{sorted(runner.FAMILIES) + ['both']}")
+                         f"{sorted(runner.FAMILIES) + ['both', 'all']}")
     return [family]
 
 
@@ -256,7 +258,9 @@ def add_subparser(subparsers) -> None:
                     "exceeded. --stock adds OpenFOAM's stock models against their published "
                     "formulas; --steady-shear adds the dynamic homogeneous-shear check.")
     p.add_argument("--family", default="both",
-                   help="solver family: twoPhaseEuler, reacting or both (default both)")
+                   help="solver family: twoPhaseEuler, reacting, multiphase "
+                        "(reactingMultiphaseEulerFoam), both (the two two-phase families; "
+                        "default) or all")
     p.add_argument("--stock", action="store_true",
                    help="also verify OpenFOAM's stock sub-models against the literature")
     p.add_argument("--stock-only", action="store_true", help="only the stock sub-models")

@@ -104,6 +104,7 @@ RAS
     ChialvoSundaresanCoeffs
     {{
 {body}
+{"        continuousPhase         air;" if family == "multiphase" else ""}
         e                       {g.e!r};
         mu                      {g.mu!r};
         equilibrium             {'on' if g.equilibrium else 'off'};

@@ -22,6 +22,7 @@ __all__ = ["FAMILIES", "repo_root", "platform_dir", "find_app", "plugin_library"
 FAMILIES = {
     "twoPhaseEuler": ("mktEvaluateClosures", "libmktKineticTheoryModels.so"),
     "reacting": ("mktReactingEvaluateClosures", "libmktReactingKineticTheoryModels.so"),
+    "multiphase": ("mktMultiphaseEvaluateClosures", "libmktMultiphaseKineticTheoryModels.so"),
 }
 """family -> (evaluation application, plug-in library)."""
 
@@ -32,7 +33,7 @@ def repo_root() -> Path:
 
 def find_app(family: str) -> Path:
     if family not in FAMILIES:
-        raise ValueError(f"--family = {family!r} must be one of {sorted(FAMILIES)} or 'both'")
+        raise ValueError(f"--family = {family!r} must be one of {sorted(FAMILIES)}, 'both' or 'all'")
     name = FAMILIES[family][0]
     path = platform_dir() / "bin" / name
     if not path.is_file():

@@ -149,7 +149,8 @@ def verify_steady_shear(params: Parameters | None = None, coeffs_file: Path | No
     change = max(r[3] for r in rows)
     spread = max(r[4] for r in rows)
     seconds = time.perf_counter() - t0
-    solver = {"twoPhaseEuler": "twoPhaseEulerFoam", "reacting": "reactingTwoPhaseEulerFoam"}[family]
+    solver = {"twoPhaseEuler": "twoPhaseEulerFoam", "reacting": "reactingTwoPhaseEulerFoam",
+              "multiphase": "reactingMultiphaseEulerFoam"}[family]
     title = (f"homogeneous simple shear through the RAS model ChialvoSundaresan "
              f"({solver}, tutorials/homogeneousShear): {len(rows)} states, "
              f"phi {min(phis):g}-{max(phis):g}, e {es}, mu {mus}; steadiness: max relative "

@@ -26,6 +26,8 @@ License
 Application
     mktEvaluateClosures (twoPhaseEulerFoam family)
     mktReactingEvaluateClosures (reactingTwoPhaseEulerFoam family)
+    mktMultiphaseEvaluateClosures (reactingMultiphaseEulerFoam family; -ras
+        constructs the case's multiphaseSystem and corrects its first phase)
 
 Description
     Evaluates kinetic-theory closures cell by cell on an N-cell mesh for a
@@ -84,7 +86,11 @@ Usage
     #include "ChialvoSundaresanCoeffs.H"
 #endif
 
-#include "twoPhaseSystem.H"
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    #include "multiphaseSystem.H"
+#else
+    #include "twoPhaseSystem.H"
+#endif
 #include "phaseModel.H"
 #include "uniformDimensionedFields.H"
 #if defined(MKT_FAMILY_TWOPHASEEULERFOAM)
@@ -101,8 +107,10 @@ Usage
     #define MKT_APP_FAMILY "twoPhaseEulerFoam"
 #elif defined(MKT_FAMILY_REACTINGTWOPHASEEULERFOAM)
     #define MKT_APP_FAMILY "reactingTwoPhaseEulerFoam"
+#elif defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    #define MKT_APP_FAMILY "reactingMultiphaseEulerFoam"
 #else
-    #error "define MKT_FAMILY_TWOPHASEEULERFOAM or MKT_FAMILY_REACTINGTWOPHASEEULERFOAM"
+    #error "define MKT_FAMILY_TWOPHASEEULERFOAM, MKT_FAMILY_REACTINGTWOPHASEEULERFOAM or MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM"
 #endif
 
 using namespace Foam;
@@ -307,6 +315,12 @@ int evaluateRAS(const argList& args, Time& runTime, fvMesh& mesh)
 #if defined(MKT_FAMILY_TWOPHASEEULERFOAM)
     twoPhaseSystem fluid(mesh, g);
     phaseModel& phase = fluid.phase1();
+#elif defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    // the first phase of phases (...) carries the RAS model
+    (void)g;
+    #include "readhRef.H"
+    autoPtr<multiphaseSystem> fluidPtr(multiphaseSystem::New(mesh));
+    phaseModel& phase = fluidPtr->phases()[0];
 #else
     // g (and hRef) are looked up from the registry by the phase system
     (void)g;

@@ -177,20 +177,80 @@ void Foam::RASModels::ChialvoSundaresanModel::calcGammaDot
 
 
 Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ChialvoSundaresanModel::solidsFraction
+(
+    const volScalarField& alpha
+) const
+{
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    return continuous_.solidsFraction();
+#else
+    return tmp<volScalarField>::New(alpha);
+#endif
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ChialvoSundaresanModel::share
+(
+    const volScalarField& alpha,
+    const volScalarField& phiS
+) const
+{
+    tmp<volScalarField> tw
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("share", phase_.name()),
+            mesh_,
+            dimensionedScalar("one", dimless, 1)
+        )
+    );
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    // w = alpha/phi; 1 where there are no solids (phi = 0: the closures at
+    // the floor phiMin, as with one granular phase)
+    mkt::forEach
+    (
+        mkt::cellsAndFaces,
+        [](scalar& w, const scalar a, const scalar p)
+        {
+            if (p > 0)
+            {
+                w = max(a, 0.0)/p;
+            }
+        },
+        tw.ref(),
+        alpha,
+        phiS
+    );
+#else
+    (void)alpha;
+    (void)phiS;
+#endif
+    return tw;
+}
+
+
+Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ChialvoSundaresanModel::rhoH() const
 {
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
 
+    // w rho_s H(phi): the phase's share of the solids' kinetic pressure
+    const volScalarField phiS(solidsFraction(alpha_));
+    const volScalarField w(share(alpha_, phiS));
+
     return mkt::fieldMap
     (
         IOobject::groupName("rhoH", phase_.name()),
         dimDensity,
-        [&c](const scalar a, const scalar rho)
+        [&c](const scalar a, const scalar wi, const scalar rho)
         {
-            return rho*evaluateStatic(c, max(a, 0.0)).H;
+            return rho*wi*evaluateStatic(c, max(a, 0.0)).H;
         },
-        alpha_,
+        phiS,
+        w,
         rho_
     );
 }
@@ -200,6 +260,7 @@ Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
 (
     const volScalarField& alpha,
+    const volScalarField& w,
     const volScalarField& da,
     volScalarField& psCoeff,
     volScalarField& gammaCoeff
@@ -228,8 +289,8 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
         mkt::cellsAndFaces,
         [&c]
         (
-            const scalar a, const scalar T, const scalar gd, const scalar d,
-            const scalar rhoi,
+            const scalar a, const scalar wi, const scalar T, const scalar gd,
+            const scalar d, const scalar rhoi,
             scalar& nuI, scalar& lambda, scalar& kappa, scalar& g0,
             scalar& chi, scalar& ps, scalar& Gamma, scalar& Jvis,
             scalar& nuYield, scalar& psC, scalar& GammaC
@@ -238,19 +299,21 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
             const Static s = evaluateStatic(c, a);
             const Local l = evaluate(c, s, T, gd, d);
 
-            nuI = l.nuInertial;
-            lambda = l.lambda;
-            kappa = rhoi*l.kappa;
+            // The phase's share wi = alpha/phi of the solids' closures
+            // (wi = 1 with two phases; N phases: docs/cpp.md)
+            nuI = wi*l.nuInertial;
+            lambda = wi*l.lambda;
+            kappa = wi*rhoi*l.kappa;
             g0 = s.g0;
             chi = l.chi;
-            ps = rhoi*l.pByRho;
-            Gamma = rhoi*l.GammaCoeff*max(T, 0.0);
-            Jvis = rhoi*l.JvisByRho;
-            nuYield = l.nuYield;
-            psC = rhoi*s.H;
-            GammaC = rhoi*l.GammaCoeff;
+            ps = wi*rhoi*l.pByRho;
+            Gamma = wi*rhoi*l.GammaCoeff*max(T, 0.0);
+            Jvis = wi*rhoi*l.JvisByRho;
+            nuYield = wi*l.nuYield;
+            psC = wi*rhoi*s.H;
+            GammaC = wi*rhoi*l.GammaCoeff;
         },
-        alpha, Theta, gammaDot, da, rho,
+        alpha, w, Theta, gammaDot, da, rho,
         tnuI.ref(), lambda_, kappa_, gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_,
         psCoeff, gammaCoeff
     );
@@ -289,6 +352,10 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
     ),
 
     phase_(phase),
+
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    continuous_(phase, coeffDict_),
+#endif
 
     coeffs_(coeffDict_, coeffDict_),
 
@@ -433,7 +500,14 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
             << ", alphaMax " << alphaMax_.value()
             << ", alphaMinFriction " << alphaMinFriction_.value()
             << ", residualAlpha " << residualAlpha_.value()
-            << ", maxNut " << maxNut_.value() << nl << endl;
+            << ", maxNut " << maxNut_.value() << nl;
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+        Info<< "    continuousPhase " << continuous_.name()
+            << " (drag pair " << phase.name() << '-' << continuous_.name()
+            << "); closures at the summed solids fraction, share alpha/phi"
+            << nl;
+#endif
+        Info<< endl;
     }
 }
 
@@ -511,7 +585,11 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
 
-    // pPrime = rho_s Theta dH/dphi (exact derivative, g0' of Eq. 31)
+    // pPrime = rho_s Theta dH/dphi (exact derivative, g0' of Eq. 31); with
+    // N granular phases at the summed fraction phi and without the share,
+    // so that sum_k pPrime_k grad(alpha_k) = pPrime grad(phi) for phases of
+    // one material at one Theta (docs/cpp.md)
+    const volScalarField phiS(solidsFraction(alpha_));
     tmp<volScalarField> tpPrime
     (
         mkt::fieldMap
@@ -525,7 +603,7 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
                     g0ChialvoSundaresan(phi, c.phic, c.alpha2, c.deltaPhiReg);
                 return rho*max(T, 0.0)*dHdphi(phi, c.e, g.g0, g.g0prime);
             },
-            alpha_,
+            phiS,
             Theta_,
             rho_
         )
@@ -640,6 +718,10 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
     tmp<volScalarField> tda(phase_.d());
     const volScalarField& da = tda();
 
+    // The solids fraction the closures see and the phase's share of it
+    const volScalarField phiS(solidsFraction(alpha));
+    const volScalarField w(share(alpha, phiS));
+
     tmp<volTensorField> tgradU(fvc::grad(U_));
     const volTensorField& gradU(tgradU());
     volSymmTensorField D(symm(gradU));
@@ -661,7 +743,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         // Closures at the current Theta
         tmp<volScalarField> tnuI
         (
-            evaluateClosures(alpha, da, PsCoeff, gammaCoeff)
+            evaluateClosures(phiS, w, da, PsCoeff, gammaCoeff)
         );
         const volScalarField& nuI = tnuI();
 
@@ -673,8 +755,13 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         );
 
         // Drag
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+        volScalarField beta(continuous_.K());
+        tmp<volVectorField> tUc(continuous_.U());
+#else
         volScalarField beta(mkt::dragCoeff(phase_));
         tmp<volVectorField> tUc(mkt::otherPhaseU(phase_));
+#endif
         const volVectorField& Uc = tUc();
 
         volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta_));
@@ -710,6 +797,10 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
           + fvm::Sp(-J1, Theta_)
           + fvm::Sp(J2/(Theta_ + ThetaSmall), Theta_)
           + fvOptions(alpha, rho, Theta_)
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+            // collisional exchange with the other granular phases: none
+          + continuous_.thetaExchange(Theta_)
+#endif
         );
 
         ThetaEqn.relax();
@@ -734,7 +825,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
                 T = M(evaluateStatic(c, a))*gdd*gdd;
             },
             Theta_,
-            alpha,
+            phiS,
             gammaDot,
             da
         );
@@ -748,7 +839,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         // Closures at the new Theta
         tmp<volScalarField> tnuI
         (
-            evaluateClosures(alpha, da, PsCoeff, gammaCoeff)
+            evaluateClosures(phiS, w, da, PsCoeff, gammaCoeff)
         );
 
         nut_ = tnuI() + nuYield_;

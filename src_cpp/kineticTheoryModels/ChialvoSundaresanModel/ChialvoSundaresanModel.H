@@ -133,6 +133,9 @@ SourceFiles
 #include "phaseModel.H"
 #include "frictionalStressModel.H"
 #include "ChialvoSundaresanCoeffs.H"
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    #include "mktContinuousPhase.H"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -157,6 +160,12 @@ class ChialvoSundaresanModel
         // Input Fields
 
             const phaseModel& phase_;
+
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+            //- N phases: the continuous phase (the drag pair, checked) and
+            //  the granular phases whose summed fraction the closures see
+            mkt::continuousPhase continuous_;
+#endif
 
 
         // Sub-models
@@ -239,6 +248,18 @@ class ChialvoSundaresanModel
         //- Read and check the RAS-specific coefficients
         void readCoeffs();
 
+        //- The solids fraction the closures see: alpha (two phases), the
+        //  sum of alpha over the granular phases (N phases)
+        tmp<volScalarField> solidsFraction(const volScalarField& alpha) const;
+
+        //- The phase's share alpha/phi of the solids' stresses, pressure,
+        //  dissipation and conductivity: 1 (two phases)
+        tmp<volScalarField> share
+        (
+            const volScalarField& alpha,
+            const volScalarField& phiS
+        ) const;
+
         //- The shear rate field from D = symm(grad(U))
         void calcGammaDot(const volSymmTensorField& D);
 
@@ -249,6 +270,7 @@ class ChialvoSundaresanModel
         tmp<volScalarField> evaluateClosures
         (
             const volScalarField& alpha,
+            const volScalarField& w,
             const volScalarField& da,
             volScalarField& psCoeff,
             volScalarField& gammaCoeff

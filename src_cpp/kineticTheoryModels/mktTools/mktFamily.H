@@ -28,6 +28,13 @@ Description
       MKT_FAMILY_REACTINGTWOPHASEEULERFOAM  -> libmktReactingKineticTheoryModels.so
           (reactingTwoPhaseEulerFoam; phase system reactingTwoPhaseSystem,
           stock turbulence library libtwoPhaseReactingTurbulenceModels.so)
+      MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM
+                                -> libmktMultiphaseKineticTheoryModels.so
+          (reactingMultiphaseEulerFoam, N phases; phase system
+          reactingMultiphaseSystem, stock turbulence library
+          libmultiphaseReactingTurbulenceModels.so, which has no kinetic
+          theory: the library carries the stock sub-models itself; the
+          drag partner is the named continuousPhase, mktContinuousPhase.H)
 
     Both families use the same class names (phaseModel, twoPhaseSystem,
     kineticTheoryModels::radialModel, ...) with different layouts, so one
@@ -46,7 +53,8 @@ Description
 #define mktFamily_H
 
 #if defined(MKT_FAMILY_TWOPHASEEULERFOAM) \
- && defined(MKT_FAMILY_REACTINGTWOPHASEEULERFOAM)
+  + defined(MKT_FAMILY_REACTINGTWOPHASEEULERFOAM) \
+  + defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM) > 1
     #error "mkt: define only one of the solver family macros"
 #endif
 
@@ -54,11 +62,19 @@ Description
     #define MKT_FAMILY_NAME "twoPhaseEulerFoam"
 #elif defined(MKT_FAMILY_REACTINGTWOPHASEEULERFOAM)
     #define MKT_FAMILY_NAME "reactingTwoPhaseEulerFoam"
+#elif defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    #define MKT_FAMILY_NAME "reactingMultiphaseEulerFoam"
 #else
     #error "mkt: define MKT_FAMILY_TWOPHASEEULERFOAM or MKT_FAMILY_REACTINGTWOPHASEEULERFOAM"
 #endif
 
-#ifdef mktFamily_WithPhaseSystem
+#if defined(mktFamily_WithPhaseSystem) \
+ && defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+
+// N phases: the drag partner is named by the granular phase
+#include "mktContinuousPhase.H"
+
+#elif defined(mktFamily_WithPhaseSystem)
 
 #include "twoPhaseSystem.H"
 #include "phaseModel.H"

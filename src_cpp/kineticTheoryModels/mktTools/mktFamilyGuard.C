@@ -35,14 +35,22 @@ Description
     sort of the initialisers (glibc 2.36, Debian 12) then runs its initialiser
     before those of the family's stock libraries (measured: with the guard
     first in DT_NEEDED it runs after them). It refuses to continue, with a
-    clear message and exit status 1, when a library of the other family is
-    already in the process:
+    clear message and exit status 1, when a library of another family is
+    already in the process. The marker libraries of the three families:
 
-        libmktKineticTheoryModels.so  (twoPhaseEulerFoam) refuses to join
-            libreactingTwoPhaseSystem.so, libtwoPhaseReactingTurbulenceModels.so
-        libmktReactingKineticTheoryModels.so (reactingTwoPhaseEulerFoam)
-            refuses to join libcompressibleTwoPhaseSystem.so,
+        twoPhaseEulerFoam (libmktKineticTheoryModels.so):
+            libcompressibleTwoPhaseSystem.so,
             libphaseCompressibleTurbulenceModels.so
+        reactingTwoPhaseEulerFoam (libmktReactingKineticTheoryModels.so):
+            libreactingTwoPhaseSystem.so,
+            libtwoPhaseReactingTurbulenceModels.so
+        reactingMultiphaseEulerFoam (libmktMultiphaseKineticTheoryModels.so):
+            libreactingMultiphaseSystem.so,
+            libmultiphaseReactingTurbulenceModels.so
+
+    (the two reacting families share libreactingPhaseSystem.so and its
+    phaseModel, but both turbulence libraries make the same run-time tables
+    of PhaseCompressibleTurbulenceModel<phaseModel>).
 
     Applications of neither family (blockMesh, decomposePar, ...) load either
     plug-in without complaint. MKT_DISABLE_FAMILY_GUARD=1 in the environment
@@ -58,28 +66,52 @@ Description
 #if defined(MKT_FAMILY_TWOPHASEEULERFOAM)
     #define MKT_GUARD_LIB "libmktKineticTheoryModels.so"
     #define MKT_GUARD_FAMILY "twoPhaseEulerFoam"
-    #define MKT_GUARD_OTHER_LIB "libmktReactingKineticTheoryModels.so"
-    #define MKT_GUARD_OTHER_FAMILY "reactingTwoPhaseEulerFoam"
-    static const char* const mktForeign[] =
-    {
-        "libreactingTwoPhaseSystem.so",
-        "libtwoPhaseReactingTurbulenceModels.so",
-        nullptr
-    };
 #elif defined(MKT_FAMILY_REACTINGTWOPHASEEULERFOAM)
     #define MKT_GUARD_LIB "libmktReactingKineticTheoryModels.so"
     #define MKT_GUARD_FAMILY "reactingTwoPhaseEulerFoam"
-    #define MKT_GUARD_OTHER_LIB "libmktKineticTheoryModels.so"
-    #define MKT_GUARD_OTHER_FAMILY "twoPhaseEulerFoam"
-    static const char* const mktForeign[] =
+#elif defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    #define MKT_GUARD_LIB "libmktMultiphaseKineticTheoryModels.so"
+    #define MKT_GUARD_FAMILY "reactingMultiphaseEulerFoam"
+#else
+    #error "mkt: define MKT_FAMILY_TWOPHASEEULERFOAM, MKT_FAMILY_REACTINGTWOPHASEEULERFOAM or MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM"
+#endif
+
+//- A marker library of a solver family and the family's plug-in
+struct mktFamilyLib
+{
+    const char* lib;
+    const char* family;
+    const char* plugin;
+};
+
+static const mktFamilyLib mktFamilyLibs[] =
+{
     {
         "libcompressibleTwoPhaseSystem.so",
+        "twoPhaseEulerFoam", "libmktKineticTheoryModels.so"
+    },
+    {
         "libphaseCompressibleTurbulenceModels.so",
-        nullptr
-    };
-#else
-    #error "mkt: define MKT_FAMILY_TWOPHASEEULERFOAM or MKT_FAMILY_REACTINGTWOPHASEEULERFOAM"
-#endif
+        "twoPhaseEulerFoam", "libmktKineticTheoryModels.so"
+    },
+    {
+        "libreactingTwoPhaseSystem.so",
+        "reactingTwoPhaseEulerFoam", "libmktReactingKineticTheoryModels.so"
+    },
+    {
+        "libtwoPhaseReactingTurbulenceModels.so",
+        "reactingTwoPhaseEulerFoam", "libmktReactingKineticTheoryModels.so"
+    },
+    {
+        "libreactingMultiphaseSystem.so",
+        "reactingMultiphaseEulerFoam", "libmktMultiphaseKineticTheoryModels.so"
+    },
+    {
+        "libmultiphaseReactingTurbulenceModels.so",
+        "reactingMultiphaseEulerFoam", "libmktMultiphaseKineticTheoryModels.so"
+    },
+    {nullptr, nullptr, nullptr}
+};
 
 namespace
 {
@@ -87,6 +119,7 @@ namespace
 struct mktFound
 {
     const char* path;
+    const mktFamilyLib* entry;
 };
 
 int mktFindForeign(struct dl_phdr_info* info, size_t, void* data)
@@ -98,11 +131,16 @@ int mktFindForeign(struct dl_phdr_info* info, size_t, void* data)
     }
     const char* base = std::strrchr(path, '/');
     base = base ? base + 1 : path;
-    for (const char* const* n = mktForeign; *n; ++n)
+    for (const mktFamilyLib* n = mktFamilyLibs; n->lib; ++n)
     {
-        if (std::strcmp(base, *n) == 0)
+        if
+        (
+            std::strcmp(n->family, MKT_GUARD_FAMILY) != 0
+         && std::strcmp(base, n->lib) == 0
+        )
         {
             static_cast<mktFound*>(data)->path = path;
+            static_cast<mktFound*>(data)->entry = n;
             return 1;
         }
     }
@@ -117,7 +155,7 @@ void mktFamilyGuard()
         return;
     }
 
-    mktFound found{nullptr};
+    mktFound found{nullptr, nullptr};
     dl_iterate_phdr(mktFindForeign, &found);
 
     if (found.path)
@@ -126,15 +164,15 @@ void mktFamilyGuard()
             "\n--> mkt FATAL ERROR: " MKT_GUARD_LIB " is the plug-in for the "
             MKT_GUARD_FAMILY " solver family,\n"
             "    but this process already contains %s\n"
-            "    of the " MKT_GUARD_OTHER_FAMILY " family. The two families"
+            "    of the %s family. The two families"
             " define the same class\n"
             "    names; loading one into the other corrupts the run-time"
             " selection tables.\n"
-            "    Use libs (\"" MKT_GUARD_OTHER_LIB "\") with "
-            MKT_GUARD_OTHER_FAMILY ".\n\n";
-        std::fprintf(stdout, msg, found.path);
+            "    Use libs (\"%s\") with %s.\n\n";
+        const mktFamilyLib& e = *found.entry;
+        std::fprintf(stdout, msg, found.path, e.family, e.plugin, e.family);
         std::fflush(stdout);
-        std::fprintf(stderr, msg, found.path);
+        std::fprintf(stderr, msg, found.path, e.family, e.plugin, e.family);
         std::fflush(stderr);
         std::_Exit(1);
     }

@@ -1,0 +1,268 @@
+"""The N-phase beds (reactingMultiphaseEulerFoam, libmktMultiphaseKineticTheoryModels):
+the split-phase invariance check and the binary bed's segregation measures.
+
+Definitions:
+
+* split-phase invariance: ``multiphaseFluidisedBed`` (the solids as two identical
+  granular phases ``particles1``, ``particles2``) against the same bed with one
+  granular phase, compared at the same written times over the first steps:
+  summed solids fraction α1 + α2 against α (max |difference| over the cells), the
+  granular temperature Θ1 (and Θ2) against Θ (max |difference| / max Θ), the pressure
+  drop Δp (|difference| / Δp). Two one-phase references: the one-phase bed in the
+  N-phase solver (:func:`one_phase_multiphase_case`; the same solver, so the
+  difference is the N-phase treatment of the model alone) and ``reactingFluidisedBed``
+  (reactingTwoPhaseEulerFoam, whose alpha solver differs: implicit phase pressure
+  and a two-phase MULES; so the difference also holds the two solvers' own);
+* segregation index of a binary bed S(t) = (ȳ_small − ȳ_large)/ȳ_solids, with
+  ȳ_k = Σ α_k y V / Σ α_k V the centre-of-mass height of phase k and ȳ_solids that
+  of all solids (uniform cells: V drops out): 0 well mixed, > 0 the small particles
+  above the large ones (:func:`segregation_index`); mixing index M = 1 − |S|;
+* per-phase time-averaged solids-fraction profile: the ``alpha.<phase>Mean`` of the
+  fieldAverage function object at the latest time, averaged over each row of cells
+  (:func:`phase_profiles`).
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import foam
+
+__all__ = ["SPLIT_PHASES", "BINARY_PHASES", "one_phase_multiphase_case", "split_invariance",
+           "segregation_index", "phase_profiles"]
+
+SPLIT_PHASES = ("particles1", "particles2")
+"""The two identical granular phases of tutorials/multiphaseFluidisedBed."""
+BINARY_PHASES = ("small", "large")
+"""The granular phases of tutorials/binaryFluidisedBed (300 µm, 600 µm)."""
+
+
+def _replace_once(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    if text.count(old) != 1:
+        raise ValueError(f"{path}: expected one {old!r}")
+    path.write_text(text.replace(old, new))
+
+
+def one_phase_multiphase_case(reacting_bed: Path, dest: Path) -> Path:
+    """``reactingFluidisedBed`` made a case of reactingMultiphaseEulerFoam with its one
+    granular phase ``particles``: basicMultiphaseSystem (the same phase-system stack),
+    no interface compression, ``continuousPhase air``, the N-phase library, no
+    ``implicitPhasePressure`` (not used by the N-phase alpha solver) — the edits that
+    make multiphaseFluidisedBed, without the split."""
+    shutil.copytree(reacting_bed, dest, ignore=shutil.ignore_patterns(
+        "processor*", "log.*", "polyMesh", "postProcessing", "[1-9]*", "0.[0-9]*"))
+    c = dest / "constant"
+    _replace_once(c / "phaseProperties", "type    basicTwoPhaseSystem;",
+                  "type    basicMultiphaseSystem;\n\ninterfaceCompression\n(\n);")
+    _replace_once(c / "turbulenceProperties.particles", "        e                       0.8;",
+                  "        continuousPhase         air;\n        e                       0.8;")
+    s = dest / "system"
+    _replace_once(s / "controlDict", "application     reactingTwoPhaseEulerFoam;",
+                  "application     reactingMultiphaseEulerFoam;")
+    _replace_once(s / "controlDict", '"libmktReactingKineticTheoryModels.so"',
+                  '"libmktMultiphaseKineticTheoryModels.so"')
+    _replace_once(s / "fvSolution", "        implicitPhasePressure yes;\n", "")
+    return dest
+
+
+def _field(run: Path, t: str, name: str) -> np.ndarray:
+    return foam.read_field(run / t / name)
+
+
+def _dp(run: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(t, p_inlet − p_outlet) of the bed's function objects (the gas head, the same
+    in the runs compared, is not removed)."""
+    t_in, p_in = foam.load_series(run, "inletPressure")
+    t_out, p_out = foam.load_series(run, "outletPressure")
+    n = min(len(t_in), len(t_out))
+    return t_in[:n], p_in[:n] - p_out[:n]
+
+
+def split_invariance(one: Path, split: Path, phases: tuple[str, ...] = SPLIT_PHASES,
+                     one_phase: str = "particles") -> list[dict[str, Any]]:
+    """Per common written time t > 0: max |Σα_k − α|, max |Θ_k − Θ|/max Θ (worst k),
+    |Δp_split − Δp_one|/|Δp_one| (Δp from the function objects at the nearest sample)."""
+    t_one = {p.name for p in foam.time_dirs(one, f"alpha.{one_phase}")}
+    times = sorted((p.name for p in foam.time_dirs(split, f"alpha.{phases[0]}")
+                    if p.name in t_one and float(p.name) > 0), key=float)
+    if not times:
+        raise ValueError(f"{one} and {split} have no common written time after 0")
+    td1, dp1 = _dp(one)
+    td2, dp2 = _dp(split)
+    rows = []
+    for t in times:
+        a = _field(one, t, f"alpha.{one_phase}")
+        a_sum = sum(_field(split, t, f"alpha.{k}") for k in phases)
+        th = _field(one, t, f"Theta.{one_phase}")
+        th_max = float(np.max(np.abs(th)))
+        d_theta = max(float(np.max(np.abs(_field(split, t, f"Theta.{k}") - th))) for k in phases)
+        i1 = int(np.argmin(np.abs(td1 - float(t))))
+        i2 = int(np.argmin(np.abs(td2 - float(t))))
+        rows.append({
+            "t": float(t),
+            "alpha_sum_max_abs": float(np.max(np.abs(a_sum - a))),
+            "theta_max_rel": d_theta / th_max if th_max > 0 else float("nan"),
+            "theta_max": th_max,
+            "dp_rel": float(abs(dp2[i2] - dp1[i1]) / abs(dp1[i1])),
+            "dp_one": float(dp1[i1]),
+        })
+    return rows
+
+
+def _centres(run: Path) -> np.ndarray:
+    return foam.cell_centres(run)
+
+
+def segregation_index(run: Path, phases: tuple[str, str] = BINARY_PHASES,
+                      axis: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """(t, S) at every written time of the run: S = (ȳ_small − ȳ_large)/ȳ_solids
+    (uniform cells), phases = (small, large)."""
+    y = _centres(run)[:, axis]
+    ts, ss = [], []
+    for tdir in foam.time_dirs(run, f"alpha.{phases[0]}"):
+        a_s = foam.read_field(tdir / f"alpha.{phases[0]}", y.size)
+        a_l = foam.read_field(tdir / f"alpha.{phases[1]}", y.size)
+        ys = float(np.sum(a_s * y) / np.sum(a_s))
+        yl = float(np.sum(a_l * y) / np.sum(a_l))
+        ym = float(np.sum((a_s + a_l) * y) / np.sum(a_s + a_l))
+        ts.append(float(tdir.name))
+        ss.append((ys - yl) / ym)
+    return np.asarray(ts), np.asarray(ss)
+
+
+def phase_profiles(run: Path, phases: tuple[str, ...] = BINARY_PHASES,
+                   axis: int = 1) -> dict[str, np.ndarray]:
+    """Row-averaged time-averaged α of each phase at the latest time (``alpha.<k>Mean``):
+    {"y": heights, k: profile}; ValueError if the run has no time averages yet."""
+    centres = _centres(run)
+    latest = foam.time_dirs(run)[-1]
+    y = np.round(centres[:, axis], 9)
+    rows = np.unique(y)
+    out: dict[str, np.ndarray] = {"y": rows}
+    for k in phases:
+        f = latest / f"alpha.{k}Mean"
+        if not f.exists():
+            raise ValueError(f"run {str(run)!r} has no alpha.{k}Mean at {latest.name} "
+                             "(the averages start at the fieldAverage timeStart)")
+        a = foam.read_field(f, y.size)
+        out[k] = np.array([a[y == r].mean() for r in rows])
+    return out
+
+
+def _phase_names(run: Path) -> list[str]:
+    text = (run / "constant" / "phaseProperties").read_text()
+    m = re.search(r"^phases\s*\(([^)]*)\)", text, re.M)
+    if not m:
+        raise ValueError(f"{run}/constant/phaseProperties has no phases (...)")
+    return m.group(1).split()
+
+
+def granular_phases(run: Path) -> list[str]:
+    """The phases of the run whose RAS model is ChialvoSundaresan."""
+    out = []
+    for k in _phase_names(run):
+        f = run / "constant" / f"turbulenceProperties.{k}"
+        if f.exists() and re.search(r"^\s*RASModel\s+ChialvoSundaresan\s*;", f.read_text(), re.M):
+            out.append(k)
+    return out
+
+
+def _solids_density(run: Path, phase: str) -> float:
+    from foamlib import FoamFile
+
+    thermo = FoamFile(run / "constant" / f"thermophysicalProperties.{phase}")
+    return float(thermo["mixture"]["equationOfState"]["rho"])
+
+
+def multiphase_summary(run: Path, t_start: float | None = None) -> dict[str, Any]:
+    """Summary of an N-phase bed run: per granular phase the volume drift of the
+    solidsVolume function object (mass conservation), Θ range at the written times,
+    the time-averaged Δp/W over t ≥ t_start (default the later half; W of all solid
+    phases, buoyancy removed), and for a two-phase binary bed the segregation index."""
+    from . import bed
+
+    run = Path(run)
+    phases = granular_phases(run)
+    if not phases:
+        raise ValueError(f"run {str(run)!r} has no ChialvoSundaresan phase")
+    t_v, vols = foam.load_series(run, "solidsVolume", all_columns=True)
+    vols = np.atleast_2d(vols.T).T
+    t, dp, rho_g = bed.pressure_drop(run)
+    _length, area = bed._geometry(run)
+    weight = sum(bed.bed_weight_per_area(float(vols[0, i]), _solids_density(run, k), rho_g, area)
+                 for i, k in enumerate(phases))
+    t0 = 0.5 * float(t[-1]) if t_start is None else float(t_start)
+    sel = t >= t0
+    summary: dict[str, Any] = {
+        "run": str(run), "phases": phases, "t_end": float(t[-1]), "t_start_average": t0,
+        "weight_per_area_Pa": weight,
+        "dp_over_weight_mean": float(np.mean(dp[sel] / weight)) if np.any(sel) else None,
+        "samples": int(np.count_nonzero(sel)),
+        "volume_drift_rel": {k: float(np.max(np.abs(vols[:, i] - vols[0, i])) / vols[0, i])
+                             for i, k in enumerate(phases)},
+    }
+    theta = {}
+    for k in phases:
+        vals = [foam.read_field(d / f"Theta.{k}") for d in foam.time_dirs(run, f"Theta.{k}")]
+        vals = [np.atleast_1d(v) for v in vals]
+        theta[k] = {"min": float(min(v.min() for v in vals)),
+                    "max": float(max(v.max() for v in vals)),
+                    "finite": bool(all(np.all(np.isfinite(v)) for v in vals))}
+    summary["theta"] = theta
+    if tuple(phases) == BINARY_PHASES:
+        ts, s = segregation_index(run)
+        summary["segregation_index"] = {"t": ts.tolist(), "S": s.tolist()}
+    return summary
+
+
+def multiphase_report(run: Path, out: Path, t_start: float | None = None) -> dict[str, Any]:
+    """summary.json and figures of an N-phase bed run in ``out``: Δp/W against time;
+    for the binary bed the segregation index S(t) and the per-phase time-averaged α
+    profiles (when the run has time averages)."""
+    import json
+
+    from ..fileio import atomic_write_text, save_figure
+    from ..plots import _plt
+    from . import bed
+
+    plt = _plt()
+
+    run, out = Path(run), Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    s = multiphase_summary(run, t_start)
+    t, dp, _rho = bed.pressure_drop(run)
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(t, dp / s["weight_per_area_Pa"], lw=0.8)
+    ax.axhline(1.0, color="k", lw=0.5)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("Δp / W")
+    ax.set_title(f"{run.name}: {', '.join(s['phases'])}")
+    save_figure(fig, out / "pressure_drop.png")
+    if "segregation_index" in s:
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        ax.plot(s["segregation_index"]["t"], s["segregation_index"]["S"], "o-", ms=3)
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("S = (ȳ_small − ȳ_large)/ȳ_solids")
+        save_figure(fig, out / "segregation_index.png")
+        try:
+            prof = phase_profiles(run)
+        except ValueError as err:
+            s["profiles"] = str(err)
+        else:
+            s["profiles"] = {k: v.tolist() for k, v in prof.items()}
+            fig, ax = plt.subplots(figsize=(4, 5))
+            for k in BINARY_PHASES:
+                ax.plot(prof[k], prof["y"], label=k)
+            ax.set_xlabel("time-averaged α")
+            ax.set_ylabel("y [m]")
+            ax.legend()
+            save_figure(fig, out / "alpha_profiles.png")
+    atomic_write_text(out / "summary.json", json.dumps(s, indent=2) + "\n")
+    return s

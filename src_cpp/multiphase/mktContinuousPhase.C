@@ -1,0 +1,281 @@
+/*---------------------------------------------------------------------------*\
+    mkt: the Chialvo & Sundaresan (2013) modified kinetic theory for OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 mkt contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of mkt.
+
+    mkt is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    mkt is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with mkt.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "mktContinuousPhase.H"
+#include "mktKeywords.H"
+#include "multiphaseSystem.H"
+#include "phasePairKey.H"
+#include "IOdictionary.H"
+#include "primitiveEntry.H"
+
+// * * * * * * * * * * * * The drag of a phase pair  * * * * * * * * * * * * //
+
+// multiphaseSystem declares the drag coefficient of a pair,
+//     virtual tmp<volScalarField> Kd(const phasePairKey&) const,
+// private (v1912; twoPhaseSystem makes the same function public through its
+// Kd()), and the concrete phase system that implements it
+// (MomentumTransferPhaseSystem<...>) is a template stack chosen at run time.
+// The pointer to the private member is taken with an explicit template
+// instantiation, where access checking does not apply ([temp.explicit]/12 of
+// C++11); calling through it dispatches to the solver's own implementation,
+// i.e. the blended dragModel K() of the pair that the momentum equations use.
+namespace
+{
+
+typedef Foam::tmp<Foam::volScalarField>
+    (Foam::multiphaseSystem::*mktKdMember)(const Foam::phasePairKey&) const;
+
+struct mktKdTag
+{
+    friend mktKdMember mktKdOf(mktKdTag);
+};
+
+template<class Tag, mktKdMember Member>
+struct mktExpose
+{
+    friend mktKdMember mktKdOf(Tag)
+    {
+        return Member;
+    }
+};
+
+template struct mktExpose<mktKdTag, &Foam::multiphaseSystem::Kd>;
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+Foam::word Foam::mkt::continuousPhase::RASModelName
+(
+    const fvMesh& mesh,
+    const word& phaseName
+)
+{
+    const word dictName
+    (
+        IOobject::groupName("turbulenceProperties", phaseName)
+    );
+
+    // The phase's turbulence model is the registered dictionary of that name
+    // once constructed; before, read the file
+    autoPtr<IOdictionary> read;
+    const dictionary* dictPtr = mesh.findObject<IOdictionary>(dictName);
+    if (!dictPtr)
+    {
+        IOobject io
+        (
+            dictName,
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (!io.typeHeaderOk<IOdictionary>(true))
+        {
+            return word::null;
+        }
+        read.reset(new IOdictionary(io));
+        dictPtr = read.get();
+    }
+
+    const dictionary& dict = *dictPtr;
+    if (dict.getOrDefault<word>("simulationType", "laminar") != "RAS")
+    {
+        return word::null;
+    }
+    const dictionary* ras = dict.findDict("RAS");
+    return ras ? ras->getOrDefault<word>("RASModel", word::null) : word::null;
+}
+
+
+bool Foam::mkt::continuousPhase::isGranularModel(const word& RASModel)
+{
+    return
+        RASModel == "ChialvoSundaresan"
+     || RASModel == "kineticTheory"
+     || RASModel == "phasePressure";
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::mkt::continuousPhase::continuousPhase
+(
+    const phaseModel& phase,
+    const dictionary& coeffDict
+)
+:
+    phase_(phase),
+    name_(),
+    granularPhases_()
+{
+    // The phase names of phaseProperties. The phase system is still reading
+    // its phases from the entry's token stream (phaseSystem constructor:
+    // PtrList from lookup("phases"), one phase after the other) and every
+    // lookup of the entry would rewind that stream: the names are read from
+    // a copy of the tokens.
+    const primitiveEntry* pe =
+        dynamic_cast<const primitiveEntry*>
+        (
+            phase.fluid().findEntry("phases", keyType::LITERAL)
+        );
+    if (!pe)
+    {
+        FatalIOErrorInFunction(phase.fluid())
+            << "phases (...) is not in " << phase.fluid().name()
+            << exit(FatalIOError);
+    }
+    ITstream is("phases", static_cast<const UList<token>&>(*pe));
+    const wordList phases(is);
+
+    if (!coeffDict.found("continuousPhase"))
+    {
+        fatalKeyword
+        (
+            coeffDict,
+            "continuousPhase",
+            "continuousPhase is required (the phase of the drag pair of "
+            "granular phase " + phase.name() + ", one of "
+          + toString(phases) + ")"
+        );
+    }
+
+    name_ = coeffDict.get<word>("continuousPhase");
+
+    if (!phases.found(name_))
+    {
+        fatalKeyword
+        (
+            coeffDict,
+            "continuousPhase",
+            "continuousPhase " + name_ + " is not one of the phases "
+          + toString(phases)
+        );
+    }
+    if (name_ == phase.name())
+    {
+        fatalKeyword
+        (
+            coeffDict,
+            "continuousPhase",
+            "continuousPhase " + name_ + " is the granular phase itself"
+        );
+    }
+
+    const word model(RASModelName(phase.mesh(), name_));
+    if (isGranularModel(model))
+    {
+        fatalKeyword
+        (
+            coeffDict,
+            "continuousPhase",
+            "continuousPhase " + name_ + " is itself granular (RASModel "
+          + model + " in turbulenceProperties." + name_ + "); name the gas "
+            "or liquid the granular phase " + phase.name() + " is in"
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::phaseModel& Foam::mkt::continuousPhase::phase() const
+{
+    return phase_.fluid().phases()[name_];
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::mkt::continuousPhase::K() const
+{
+    const multiphaseSystem& fluid =
+        refCast<const multiphaseSystem>(phase_.fluid());
+
+    return (fluid.*mktKdOf(mktKdTag()))(phasePairKey(phase_.name(), name_));
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::mkt::continuousPhase::U() const
+{
+    return tmp<volVectorField>(phase().U());
+}
+
+
+const Foam::wordList& Foam::mkt::continuousPhase::granularPhases() const
+{
+    if (granularPhases_.empty())
+    {
+        DynamicList<word> names;
+        for (const phaseModel& p : phase_.fluid().phases())
+        {
+            if (RASModelName(p.mesh(), p.name()) == "ChialvoSundaresan")
+            {
+                names.append(p.name());
+            }
+        }
+        granularPhases_.transfer(names);
+    }
+    return granularPhases_;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::mkt::continuousPhase::solidsFraction() const
+{
+    const wordList& names = granularPhases();
+
+    tmp<volScalarField> tphi
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("phiSolids", phase_.name()),
+            phase_.mesh(),
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    volScalarField& phi = tphi.ref();
+
+    for (const word& n : names)
+    {
+        phi += max(phase_.fluid().phases()[n], scalar(0));
+    }
+
+    return tphi;
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix> Foam::mkt::continuousPhase::thetaExchange
+(
+    volScalarField& Theta
+) const
+{
+    // No collisional exchange between granular phases (not in the paper)
+    return tmp<fvScalarMatrix>
+    (
+        new fvScalarMatrix(Theta, Theta.dimensions()*dimDensity*dimVol/dimTime)
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,197 @@
+"""The N-phase library libmktMultiphaseKineticTheoryModels.so (reactingMultiphaseEulerFoam).
+
+Independent truths used here: the dynamic linker (``ldd -r``) and the ELF dynamic
+section (``readelf -d``); the solvers themselves (the library runs in
+reactingMultiphaseEulerFoam, is refused by the two two-phase solvers, and the other
+two libraries are refused by reactingMultiphaseEulerFoam, each with the guard's
+message and exit status 1); symmetry (two identical granular phases started from the
+same state stay equal); the closures evaluated by the reacting two-phase library on the
+same states (one granular phase and one gas: the N-phase library must give the same
+per-cell values).
+"""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cpp_cases.foamcase import (FAMILIES, PLATFORM_LIB, ROOT, fields_with_nan, read_field,
+                                run, set_control, solver_ok, time_dirs)
+
+pytestmark = [pytest.mark.openfoam]
+
+LIB = "libmktMultiphaseKineticTheoryModels.so"
+SOLVER = "reactingMultiphaseEulerFoam"
+TUTORIAL = ROOT / "tutorials" / "multiphaseFluidisedBed"
+# the marker libraries of the two two-phase families
+TWO_PHASE_LIBS = {"libphaseCompressibleTurbulenceModels.so", "libcompressibleTwoPhaseSystem.so",
+                  "libtwoPhaseReactingTurbulenceModels.so", "libreactingTwoPhaseSystem.so"}
+DELTA_T = 2e-4
+
+
+def _lib() -> Path:
+    p = PLATFORM_LIB / LIB
+    assert p.is_file(), f"{p} is not installed: build and install src_cpp (scripts/setup.sh)"
+    return p
+
+
+def _needed(lib: Path) -> list[str]:
+    return re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]",
+                      subprocess.run(["readelf", "-d", str(lib)], capture_output=True,
+                                     text=True, check=True).stdout)
+
+
+def _prepare(src: Path, dest: Path) -> Path:
+    """Copy a tutorial, mesh it and set the initial bed (as its Allrun does)."""
+    shutil.copytree(src, dest, ignore=shutil.ignore_patterns("processor*", "log.*", "polyMesh",
+                                                             "postProcessing"))
+    run(dest, ["blockMesh"], "log.blockMesh")
+    for orig in (dest / "0").glob("alpha.*.orig"):
+        shutil.copy(orig, orig.with_suffix(""))
+    run(dest, ["setFields"], "log.setFields")
+    return dest
+
+
+@pytest.fixture(scope="module")
+def bed(tmp_path_factory) -> Path:
+    """The two-identical-phase bed, meshed and initialised once for the module."""
+    return _prepare(TUTORIAL, tmp_path_factory.mktemp("mp") / "base")
+
+
+def _clone(base: Path, dest: Path) -> Path:
+    shutil.copytree(base, dest, ignore=shutil.ignore_patterns("log.*"))
+    return dest
+
+
+def _coeffs_edit(case: Path, phase: str, old: str, new: str) -> None:
+    p = case / "constant" / f"turbulenceProperties.{phase}"
+    s = p.read_text()
+    assert s.count(old) == 1, (p, old)
+    p.write_text(s.replace(old, new))
+
+
+CONTINUOUS = "        continuousPhase         air;    // the drag pair (required, N phases)\n"
+
+
+def test_installed_resolved_and_links_the_multiphase_family_only():
+    lib = _lib()
+    out = subprocess.run(["ldd", "-r", str(lib)], capture_output=True, text=True, check=True)
+    assert "undefined symbol" not in out.stdout + out.stderr, out.stdout + out.stderr
+    needed = _needed(lib)
+    assert "libmultiphaseReactingTurbulenceModels.so" in needed
+    assert "libreactingMultiphaseSystem.so" in needed
+    assert not TWO_PHASE_LIBS & set(needed), needed
+    # the guard is the last mkt entry, after every OpenFOAM library
+    assert needed.index(LIB.replace(".so", "Guard.so")) > needed.index(
+        "libmultiphaseReactingTurbulenceModels.so")
+
+
+def test_two_identical_granular_phases_run_and_stay_equal(bed, tmp_path):
+    """Two steps of the split bed: both phases get the model, each its own Theta;
+    started equal they stay equal (symmetry; a negative control: the fields are not
+    trivially zero)."""
+    case = _clone(bed, tmp_path / "run")
+    set_control(case, end_time=2 * DELTA_T, libs=[str(_lib())])
+    proc = run(case, [SOLVER], "log.solver")
+    assert solver_ok(proc.stdout)
+    assert proc.stdout.count("ChialvoSundaresan (reactingMultiphaseEulerFoam) constants") == 2
+    assert "continuousPhase air (drag pair particles1-air)" in proc.stdout
+    assert not fields_with_nan(case)
+    t = time_dirs(case)[-1]
+    th1 = read_field(case, t, "Theta.particles1")
+    th2 = read_field(case, t, "Theta.particles2")
+    a1 = read_field(case, t, "alpha.particles1")
+    assert np.max(th1) > 0 and np.all(th1 >= 0)
+    np.testing.assert_allclose(th2, th1, rtol=1e-9, atol=1e-14)
+    np.testing.assert_allclose(read_field(case, t, "alpha.particles2"), a1, rtol=1e-9,
+                               atol=1e-14)
+
+
+@pytest.mark.parametrize("what, old, new, expect", [
+    ("missing", CONTINUOUS, "", "continuousPhase is required"),
+    ("unknown", CONTINUOUS, CONTINUOUS.replace(" air;", " gas;"),
+     "continuousPhase gas is not one of the phases (particles1 particles2 air)"),
+    ("granular", CONTINUOUS, CONTINUOUS.replace(" air;", " particles2;"),
+     "continuousPhase particles2 is itself granular"),
+    ("itself", CONTINUOUS, CONTINUOUS.replace(" air;", " particles1;"),
+     "continuousPhase particles1 is the granular phase itself"),
+])
+def test_bad_continuous_phase_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
+    case = _clone(bed, tmp_path / what)
+    set_control(case, end_time=DELTA_T, libs=[str(_lib())])
+    _coeffs_edit(case, "particles1", old, new)
+    proc = run(case, [SOLVER], "log.solver", check=False)
+    assert proc.returncode != 0
+    assert "FOAM FATAL IO ERROR" in proc.stdout, proc.stdout[-3000:]
+    assert "Invalid keyword 'continuousPhase'" in proc.stdout, proc.stdout[-3000:]
+    assert expect in proc.stdout, proc.stdout[-3000:]
+    assert "turbulenceProperties.particles1" in proc.stdout
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_refused_by_the_two_phase_solvers(tmp_path, family):
+    """The N-phase library in a two-phase solver: the guard's message, exit status 1."""
+    tut = {"twoPhaseEulerFoam": "fluidisedBed",
+           "reactingTwoPhaseEulerFoam": "reactingFluidisedBed"}[family]
+    case = tmp_path / tut
+    shutil.copytree(ROOT / "tutorials" / tut, case,
+                    ignore=shutil.ignore_patterns("processor*", "log.*", "polyMesh"))
+    run(case, ["blockMesh"], "log.blockMesh")
+    for orig in (case / "0").glob("alpha.*.orig"):
+        shutil.copy(orig, orig.with_suffix(""))
+    set_control(case, end_time=DELTA_T, libs=[str(_lib())])
+    proc = run(case, [FAMILIES[family]["solver"]], "log.solver", check=False)
+    assert proc.returncode == 1, proc.stdout[-3000:]
+    assert (f"mkt FATAL ERROR: {LIB} is the plug-in for the reactingMultiphaseEulerFoam"
+            in proc.stdout)
+    assert f'Use libs ("{FAMILIES[family]["lib"]}") with {family}' in proc.stdout
+    assert "Duplicate entry" not in proc.stdout
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_the_two_phase_libraries_are_refused_here(bed, tmp_path, family):
+    case = _clone(bed, tmp_path / family)
+    set_control(case, end_time=DELTA_T, libs=[str(PLATFORM_LIB / FAMILIES[family]["lib"])])
+    proc = run(case, [SOLVER], "log.solver", check=False)
+    assert proc.returncode == 1, proc.stdout[-3000:]
+    assert (f"mkt FATAL ERROR: {FAMILIES[family]['lib']} is the plug-in for the {family}"
+            in proc.stdout)
+    assert f'Use libs ("{LIB}") with reactingMultiphaseEulerFoam' in proc.stdout
+    assert "Duplicate entry" not in proc.stdout
+
+
+def test_one_granular_phase_same_closures_as_the_reacting_library(tmp_path):
+    """One granular phase and one gas: the RAS model's per-cell fields after one correct()
+    (mktMultiphaseEvaluateClosures -ras, reactingMultiphaseEulerFoam's multiphaseSystem)
+    equal those of the reacting two-phase library (mktReactingEvaluateClosures -ras,
+    twoPhaseSystem) on the same states, to 1e-12 relative (the reduced point set of
+    `mkt verify`; each family is also checked against mkt.model by `mkt verify`)."""
+    from mkt.params import DEFAULT
+    from mkt.verify import _coeffs_body, ras, runner
+
+    body = _coeffs_body(DEFAULT, None)
+    checked = 0
+    for k, g in enumerate(ras.REDUCED_GROUPS):
+        phi, T, gd, _tag = ras._states(DEFAULT, g, True)
+        tables = {}
+        for family in ("reacting", "multiphase"):
+            case = tmp_path / f"{family}{k}"
+            ras._write_case(case, body, g, phi, T, gd, family)
+            runner.run_tool([runner.find_app(family), "-ras"], case, "log.evaluate")
+            tables[family] = runner.read_table(case / "ras.dat")
+        a, b = tables["reacting"], tables["multiphase"]
+        assert set(a) == set(b)
+        for name in a:
+            x, y = np.asarray(a[name]), np.asarray(b[name])
+            assert np.all(np.isfinite(x)) and np.all(np.isfinite(y)), name
+            scale = np.maximum(np.abs(x), 1e-300)
+            bad = np.abs(y - x) > 1e-12 * scale + 1e-300
+            assert not np.any(bad), (name, g, x[bad][:3], y[bad][:3])
+            checked += x.size
+        # a negative control: the fields are not trivially zero
+        assert np.max(np.abs(a["ras.ps"])) > 0 and np.max(np.abs(a["ras.nut"])) > 0
+    assert checked > 1000
