@@ -195,3 +195,35 @@ def test_one_granular_phase_same_closures_as_the_reacting_library(tmp_path):
         # a negative control: the fields are not trivially zero
         assert np.max(np.abs(a["ras.ps"])) > 0 and np.max(np.abs(a["ras.nut"])) > 0
     assert checked > 1000
+
+
+def test_steady_homogeneous_shear_through_the_multiphase_ras_model(tmp_path):
+    """`mkt verify --steady-shear` in this family (tutorials/homogeneousShear with
+    reactingMultiphaseEulerFoam): the steady state of the transport equations equals the
+    model's closed-form steady simple shear (mkt.model), reduced point set."""
+    from mkt.params import DEFAULT
+    from mkt.verify import verify_steady_shear
+
+    o = verify_steady_shear(DEFAULT, None, True, tmp_path / "out", family="multiphase")
+    assert o.passed, o.table
+
+
+@pytest.mark.slow
+def test_split_phase_invariance_first_steps(tmp_path):
+    """`mkt case split-check`: multiphaseFluidisedBed against the one-phase bed in the same
+    solver over the first 10 steps, within mkt.cases.multiphase.SPLIT_TOLERANCE; the two
+    identical phases stay bit-identical to each other. ~25 s."""
+    from mkt.cases.multiphase import SPLIT_PHASES, run_split_check
+
+    res = run_split_check(tmp_path, end_time=0.002, write_interval=0.002, progress=False)
+    assert res["checked_times"] == [0.002]
+    assert res["passed"], res["vs_one_phase_multiphase"]
+    split = tmp_path / "split" / "0.002"
+    for f in ("alpha", "Theta"):
+        a = read_field(tmp_path / "split", "0.002", f"{f}.{SPLIT_PHASES[0]}")
+        b = read_field(tmp_path / "split", "0.002", f"{f}.{SPLIT_PHASES[1]}")
+        assert np.array_equal(a, b), f
+    assert split.is_dir()
+    # the two-phase solver's alpha algorithm differs (implicit phase pressure): a larger
+    # difference there is expected (and shows the comparison is not vacuous)
+    assert res["vs_reactingTwoPhaseEulerFoam"][0]["dp_rel"] > 1e-4

@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+from ..errors import Failed
 from ..fileio import atomic_write_text
 from .bed import pooled_dp_over_weight
 from .bed_report import pooled_figure, report
@@ -151,6 +152,35 @@ def _cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_split_check(args: argparse.Namespace) -> int:
+    """The split-phase invariance of the N-phase library (multiphaseFluidisedBed)."""
+    from .multiphase import run_split_check
+
+    if not args.end_time > 0 or not args.write_interval > 0:
+        raise ValueError(f"--end-time = {args.end_time} and --write-interval = "
+                         f"{args.write_interval} must be > 0")
+    res = run_split_check(Path(args.runs), args.end_time, args.write_interval,
+                          progress=not args.quiet)
+    out = Path(args.out)
+    atomic_write_text(out / "summary.json", json.dumps(res, indent=2) + "\n")
+    for ref in ("vs_one_phase_multiphase", "vs_reactingTwoPhaseEulerFoam"):
+        print(f"split bed {ref.replace('_', ' ')}:")
+        for r in res[ref]:
+            extra = (f", Theta in the bed {r['theta_max_rel_in_bed']:.2e}"
+                     if "theta_max_rel_in_bed" in r else "")
+            print(f"  t = {r['t']:.4f} s: max|sum alpha - alpha| = {r['alpha_sum_max_abs']:.2e}, "
+                  f"|d dp|/dp = {r['dp_rel']:.2e}, max|d Theta|/max Theta = "
+                  f"{r['theta_max_rel']:.2e}{extra}")
+    tol = res["tolerance"]
+    verdict = "holds" if res["passed"] else "FAILS"
+    print(f"stated tolerance over the first {tol['steps']} steps (vs the one-phase N-phase bed): "
+          f"{verdict} (sum alpha {tol['alpha_sum_max_abs']:g}, dp {tol['dp_rel']:g}, Theta in "
+          f"the bed {tol['theta_max_rel_in_bed']:g}); {out / 'summary.json'}")
+    if not res["passed"]:
+        raise Failed("split-phase invariance outside the stated tolerance")
+    return 0
+
+
 def _print_summaries(summaries: dict[str, Any]) -> None:
     for label, s in summaries.items():
         print(f"{label}: dp/weight = {s['dp_over_weight']:.4f} "
@@ -208,6 +238,22 @@ def add_subparser(subparsers: argparse._SubParsersAction) -> None:
                         "bed, averaged from T_START s (repeatable); e.g. a run started with "
                         "`run --start-from`, its first seconds (still close to the source) discarded")
     q.set_defaults(func=_cmd_report)
+    q = sub.add_parser("split-check", help="split-phase invariance of the N-phase library",
+                       description="Run reactingFluidisedBed, the same bed with one granular "
+                                   "phase in reactingMultiphaseEulerFoam and "
+                                   "multiphaseFluidisedBed (its solids as two identical "
+                                   "phases) for the first steps and compare summed alpha, "
+                                   "pressure drop and Theta (tolerance: "
+                                   "mkt.cases.multiphase.SPLIT_TOLERANCE); exit 1 if outside.")
+    q.add_argument("--end-time", type=float, default=0.002,
+                   help="simulated end time, s (default 0.002 = 10 steps)")
+    q.add_argument("--write-interval", type=float, default=0.002, help="write interval, s")
+    q.add_argument("--runs", default=str(ROOT / "runs" / "split-check"),
+                   help="folder for the three runs (default runs/split-check)")
+    q.add_argument("--out", default=str(ROOT / "reports" / "split-check"),
+                   help="report folder (default reports/split-check)")
+    q.add_argument("--quiet", action="store_true", help="no progress bars")
+    q.set_defaults(func=_cmd_split_check)
     q = sub.add_parser("compare", help="run a bed with the new model and with stock kinetic "
                                        "theory side by side, then report both",
                        description="Run two bed tutorials concurrently (one core each by "

@@ -266,3 +266,74 @@ def multiphase_report(run: Path, out: Path, t_start: float | None = None) -> dic
             save_figure(fig, out / "alpha_profiles.png")
     atomic_write_text(out / "summary.json", json.dumps(s, indent=2) + "\n")
     return s
+
+
+SPLIT_TOLERANCE = {"steps": 10, "alpha_sum_max_abs": 1e-6, "dp_rel": 1e-6,
+                   "theta_max_rel_in_bed": 1e-4, "bed_alpha": 0.1}
+"""The split-phase invariance stated for the first ``steps`` time steps against the
+one-phase bed in the same solver: Σα to 1e-6 (absolute, every cell), Δp to 1e-6
+(relative), Θ to 1e-4 (relative to the cell's Θ, in the bed: α > 0.1). Why not
+round-off: the N-phase model is exactly split-invariant (two identical phases carry
+exactly half of every term, and they stay bit-identical to each other), but the
+interfacial models and the solver clip α at residual values (drag K ∝ max(α_d,
+residualAlpha), the drag production J2 ∝ 1/max(α, 1e-4), the heat transfer's
+residualAlpha, the per-phase MULES bound alphaMax), which is not linear in α in the
+nearly empty cells of the freeboard and the bed surface; the difference grows from
+there (measured in docs/cpp.md)."""
+
+
+def run_split_check(work: Path, end_time: float = 0.002, write_interval: float = 0.002,
+                    progress: bool = True) -> dict[str, Any]:
+    """Run ``reactingFluidisedBed`` (reactingTwoPhaseEulerFoam), the one-phase bed in
+    reactingMultiphaseEulerFoam and ``multiphaseFluidisedBed`` to ``end_time`` in
+    ``work``/{reacting,one,split}; return the invariance rows against both references
+    and whether the stated tolerance holds (against the one-phase N-phase bed, at the
+    written times up to SPLIT_TOLERANCE["steps"] steps)."""
+    from .run import TUTORIALS, _set_entry, run_case
+
+    work = Path(work).resolve()
+    work.mkdir(parents=True, exist_ok=True)
+    run_case("reactingFluidisedBed", work / "reacting", end_time=end_time,
+             write_interval=write_interval, progress=progress)
+    run_case("multiphaseFluidisedBed", work / "split", end_time=end_time,
+             write_interval=write_interval, progress=progress)
+    one = work / "one"
+    if one.exists():
+        shutil.rmtree(one)
+    one_phase_multiphase_case(TUTORIALS / "reactingFluidisedBed", one)
+    control = one / "system" / "controlDict"
+    _set_entry(control, "endTime", end_time)
+    _set_entry(control, "writeInterval", write_interval)
+    foam.run_with_progress(["bash", str(one / "Allrun")], one,
+                           one / "log.reactingMultiphaseEulerFoam", end_time,
+                           env=foam.openfoam_env(), desc="one-phase N-phase bed",
+                           progress=progress)
+    vs_one = split_invariance(one, work / "split")
+    vs_reacting = split_invariance(work / "reacting", work / "split")
+    from foamlib import FoamFile
+
+    dt = float(FoamFile(control)["deltaT"])
+    tol = SPLIT_TOLERANCE
+    early = [r for r in vs_one if r["t"] <= tol["steps"] * dt * (1 + 1e-9)]
+    theta_bed = []
+    for r in early:
+        t = _time_name(one, r["t"])
+        a = _field(one, t, "alpha.particles")
+        th = _field(one, t, "Theta.particles")
+        m = a > tol["bed_alpha"]
+        d = max(float(np.max(np.abs(_field(work / "split", t, f"Theta.{k}")[m] - th[m])
+                             / np.maximum(th[m], 1e-300))) for k in SPLIT_PHASES)
+        theta_bed.append(d)
+        r["theta_max_rel_in_bed"] = d
+    passed = bool(early) and all(
+        r["alpha_sum_max_abs"] <= tol["alpha_sum_max_abs"] and r["dp_rel"] <= tol["dp_rel"]
+        and r["theta_max_rel_in_bed"] <= tol["theta_max_rel_in_bed"] for r in early)
+    return {"vs_one_phase_multiphase": vs_one, "vs_reactingTwoPhaseEulerFoam": vs_reacting,
+            "tolerance": tol, "passed": passed, "checked_times": [r["t"] for r in early]}
+
+
+def _time_name(run: Path, t: float) -> str:
+    for p in foam.time_dirs(run):
+        if abs(float(p.name) - t) <= 1e-12 * max(1.0, t):
+            return p.name
+    raise ValueError(f"{run} has no time {t}")
