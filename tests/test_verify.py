@@ -99,7 +99,7 @@ def test_reduced_steady_shear_detects_a_wrong_constant(tmp_path):
 
 
 def test_cli_bad_input_exits_2_naming_the_parameter(tmp_path):
-    r = run_cli("--family", "multiphase", "--out", str(tmp_path))
+    r = run_cli("--family", "threePhase", "--out", str(tmp_path))
     assert r.returncode == 2 and "--family" in r.stderr
     r = run_cli("--coeffs", str(tmp_path / "nope"), "--out", str(tmp_path))
     assert r.returncode == 2 and "--coeffs" in r.stderr
