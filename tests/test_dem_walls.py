@@ -234,6 +234,17 @@ def test_h_stop_is_bracketed_by_the_largest_stopped_and_smallest_flowing_depth()
     assert by[24]["h_stop"] is None and by[24]["h_flowing"] == 10
     # a decelerating run neither stopped nor flows steadily: it brackets nothing
     assert by[26]["h_stopped"] is None and by[26]["h_flowing"] is None
+    # flow rule: Fr of the flowing runs against h/h_stop where h_stop is bracketed
+    from mkt.dem.flowstats import flow_rule
+    flowing = [res(22, 12, "steady"), res(22, 5, "stopped"), res(22, 8, "stopped"),
+               res(24, 10, "steady")]
+    for d in flowing:
+        d["derived"] = {"froude": 0.1 * d["case"]["h"], "froude_sem": 0.01}
+    fr = flow_rule(flowing)
+    assert len(fr) == 1 and fr[0]["h"] == 12
+    assert fr[0]["h_over_h_stop"] == pytest.approx(1.2)
+    assert fr[0]["h_over_h_stop_err"] == pytest.approx(1.2 * 2.0 / 10.0)
+    assert fr[0]["froude"] == pytest.approx(1.2)
 
 
 def test_cli_refuses_a_bad_campaign_with_exit_status_2(tmp_path, capsys):

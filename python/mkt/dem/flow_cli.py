@@ -75,14 +75,22 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
 def _cmd_hstop(args: argparse.Namespace) -> int:
     from .flowcampaign import load_flow_results
-    from .flowstats import h_stop_brackets
+    from .flowstats import flow_rule, h_stop_brackets
 
-    rows = h_stop_brackets(load_flow_results(args.directory, "chute"))
+    results = load_flow_results(args.directory, "chute")
+    rows = h_stop_brackets(results)
     for r in rows:
         hs = (f"{r['h_stop']:.1f} +- {r['h_stop_halfwidth']:.1f}" if r["h_stop"] is not None
               else "not bracketed")
         print(f"mu {r['mu']:g} e {r['e']:g} theta {r['theta']:g}: stopped up to h = "
               f"{r['h_stopped']}, flowing from h = {r['h_flowing']}: h_stop = {hs}")
+    fr = flow_rule(results)
+    if fr:
+        print("flow rule (Fr = u_mean/sqrt(g h cos theta) against h/h_stop):")
+    for r in fr:
+        print(f"  mu {r['mu']:g} e {r['e']:g} theta {r['theta']:g} h {r['h']:g}: h/h_stop = "
+              f"{r['h_over_h_stop']:.2f} +- {r['h_over_h_stop_err']:.2f}, Fr = "
+              f"{r['froude']:.3f} +- {r['froude_sem']:.3f} ({r['state']})")
     return 0
 
 
@@ -109,6 +117,7 @@ def add_flow_subparser(sub) -> None:
     q = fs.add_parser("check", help="validate a campaign file and show its cases")
     q.add_argument("campaign")
     q.set_defaults(func=_cmd_check)
-    q = fs.add_parser("hstop", help="h_stop(theta) bracketed by finished chute runs")
+    q = fs.add_parser("hstop", help="h_stop(theta) bracketed by finished chute runs, and the "
+                                    "flow rule Fr against h/h_stop")
     q.add_argument("directory", nargs="?", default="dem_calibration/data/validation/chute")
     q.set_defaults(func=_cmd_hstop)

@@ -421,3 +421,28 @@ def core_values(result: dict[str, Any]) -> dict[str, float | None]:
     ok = sel & np.isfinite(u)
     out["ux_slope_core"] = float(np.polyfit(z[ok], u[ok], 1)[0]) if ok.sum() >= 2 else None
     return out
+
+
+def flow_rule(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Pouliquen's (1999) flow-rule points: for every flowing chute run (steady,
+    accelerating or not settled) at an angle where h_stop is bracketed
+    (h_stop_brackets), Fr = u_mean/sqrt(g h cos theta) against h/h_stop, with the
+    error of h/h_stop from the bracket's half-width.  Rows sorted by (mu, e, theta, h)."""
+    brackets = {(r["e"], r["mu"], r["theta"]): r for r in h_stop_brackets(results)}
+    rows = []
+    for d in results:
+        if d.get("status") != "done" or d.get("kind") != "chute":
+            continue
+        if d["state"] in ("stopped", "decelerating") or "froude" not in d["derived"]:
+            continue
+        c = d["case"]
+        b = brackets.get((c["e"], c["mu"], c["theta"]))
+        if b is None or b["h_stop"] is None:
+            continue
+        x = c["h"] / b["h_stop"]
+        rows.append({"e": c["e"], "mu": c["mu"], "theta": c["theta"], "h": c["h"],
+                     "state": d["state"], "h_over_h_stop": x,
+                     "h_over_h_stop_err": x * b["h_stop_halfwidth"] / b["h_stop"],
+                     "froude": d["derived"]["froude"], "froude_sem": d["derived"]["froude_sem"]})
+    rows.sort(key=lambda r: (r["mu"], r["e"], r["theta"], r["h"]))
+    return rows
