@@ -227,3 +227,27 @@ def test_split_phase_invariance_first_steps(tmp_path):
     # the two-phase solver's alpha algorithm differs (implicit phase pressure): a larger
     # difference there is expected (and shows the comparison is not vacuous)
     assert res["vs_reactingTwoPhaseEulerFoam"][0]["dp_rel"] > 1e-4
+
+
+@pytest.mark.slow
+def test_binary_bed_short_run_and_report(tmp_path):
+    """binaryFluidisedBed for 0.02 s through `mkt case run`, then the N-phase report:
+    each solid phase's volume kept to a gross-error bound of 1e-4 (set after measuring:
+    reactingMultiphaseEulerFoam itself loses 7.6e-6 of the one-phase bed's solids
+    volume over these 100 steps, reactingTwoPhaseEulerFoam 1.5e-7; the binary bed 1.2e-5),
+    Θ finite and >= 0, the segregation index finite and small (the bed starts well
+    mixed: S(0) = 0 exactly, both phases filling the same cells). ~1 min."""
+    from mkt.cases.multiphase import multiphase_report
+    from mkt.cases.run import run_case
+
+    run = run_case("binaryFluidisedBed", tmp_path / "run", end_time=0.02, write_interval=0.01,
+                   progress=False)
+    s = multiphase_report(run, tmp_path / "report")
+    assert s["phases"] == ["small", "large"]
+    for k in s["phases"]:
+        assert s["volume_drift_rel"][k] < 1e-4
+        assert s["theta"][k]["finite"] and s["theta"][k]["min"] >= 0
+    seg = s["segregation_index"]
+    assert seg["t"][0] == 0 and seg["S"][0] == 0
+    assert all(np.isfinite(seg["S"])) and max(abs(x) for x in seg["S"]) < 0.05
+    assert (tmp_path / "report" / "segregation_index.png").is_file()
