@@ -61,7 +61,12 @@ def test_shipped_campaigns_are_valid() -> None:
     from mkt.dem.campaign import CAMPAIGN_DIR
     files = sorted(CAMPAIGN_DIR.glob("*.toml"))
     assert files
+    import tomllib
     for f in files:
+        if "kind" in tomllib.loads(f.read_text()):  # wall-bounded flows: mkt dem flow
+            from mkt.dem.flowcampaign import load_flow_campaign
+            assert load_flow_campaign(f).cases
+            continue
         c = load_campaign(f)
         assert c.settings.gammadot_hat <= 1e-3 and c.workers == 1
 
