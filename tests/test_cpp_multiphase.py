@@ -169,32 +169,60 @@ def test_one_granular_phase_same_closures_as_the_reacting_library(tmp_path):
     (mktMultiphaseEvaluateClosures -ras, reactingMultiphaseEulerFoam's multiphaseSystem)
     equal those of the reacting two-phase library (mktReactingEvaluateClosures -ras,
     twoPhaseSystem) on the same states, to 1e-12 relative (the reduced point set of
-    `mkt verify`; each family is also checked against mkt.model by `mkt verify`)."""
+    `mkt verify`; each family is also checked against mkt.model by `mkt verify`).
+    Twice: as `mkt verify` sets it (Δt = 1e-30 s freezes Θ, negligible gas viscosity),
+    and with a step of 1e-4 s and air's viscosity, where the drag damping 3 K Θ of the
+    pair (the N-phase library reaches K through the phase system's private Kd) changes
+    Θ by ~4 % (the control: the same reacting case without drag)."""
     from mkt.params import DEFAULT
     from mkt.verify import _coeffs_body, ras, runner
 
     body = _coeffs_body(DEFAULT, None)
     checked = 0
+    drag_effect = 0.0
+    variants = {"verify": ("1e-12", None), "drag": ("1.8e-5", "1e-4"), "nodrag": ("1e-12", "1e-4")}
     for k, g in enumerate(ras.REDUCED_GROUPS):
         phi, T, gd, _tag = ras._states(DEFAULT, g, True)
         tables = {}
-        for family in ("reacting", "multiphase"):
-            case = tmp_path / f"{family}{k}"
+        for family, variant in (("reacting", "verify"), ("multiphase", "verify"),
+                                ("reacting", "drag"), ("multiphase", "drag"),
+                                ("reacting", "nodrag")):
+            mu_gas, dt = variants[variant]
+            case = tmp_path / f"{family}{k}{variant}"
             ras._write_case(case, body, g, phi, T, gd, family)
+            thermo = case / "constant" / "thermophysicalProperties.air"
+            text = thermo.read_text()
+            assert text.count("mu          1e-12;") == 1
+            thermo.write_text(text.replace("mu          1e-12;", f"mu          {mu_gas};"))
+            if dt:
+                ctrl = case / "system" / "controlDict"
+                text = ctrl.read_text()
+                assert text.count("deltaT          1e-30;") == 1
+                ctrl.write_text(text.replace("deltaT          1e-30;", f"deltaT          {dt};"))
             runner.run_tool([runner.find_app(family), "-ras"], case, "log.evaluate")
-            tables[family] = runner.read_table(case / "ras.dat")
-        a, b = tables["reacting"], tables["multiphase"]
-        assert set(a) == set(b)
-        for name in a:
-            x, y = np.asarray(a[name]), np.asarray(b[name])
-            assert np.all(np.isfinite(x)) and np.all(np.isfinite(y)), name
-            scale = np.maximum(np.abs(x), 1e-300)
-            bad = np.abs(y - x) > 1e-12 * scale + 1e-300
-            assert not np.any(bad), (name, g, x[bad][:3], y[bad][:3])
-            checked += x.size
-        # a negative control: the fields are not trivially zero
-        assert np.max(np.abs(a["ras.ps"])) > 0 and np.max(np.abs(a["ras.nut"])) > 0
+            tables[(family, variant)] = runner.read_table(case / "ras.dat")
+        th0 = tables[("reacting", "nodrag")]["ras.Theta"]
+        th1 = tables[("reacting", "drag")]["ras.Theta"]
+        drag_effect = max(drag_effect,
+                          float(np.max(np.abs(th1 - th0) / np.maximum(np.abs(th0), 1e-300))))
+        for variant in ("verify", "drag"):
+            _compare_tables(tables[("reacting", variant)], tables[("multiphase", variant)], g)
+            checked += len(phi) * len(tables[("reacting", variant)])
+    assert drag_effect > 1e-3
     assert checked > 1000
+
+
+def _compare_tables(a, b, g) -> None:
+    """Every column of two ras.dat tables equal to 1e-12 relative, all finite."""
+    assert set(a) == set(b)
+    for name in a:
+        x, y = np.asarray(a[name]), np.asarray(b[name])
+        assert np.all(np.isfinite(x)) and np.all(np.isfinite(y)), name
+        scale = np.maximum(np.abs(x), 1e-300)
+        bad = np.abs(y - x) > 1e-12 * scale + 1e-300
+        assert not np.any(bad), (name, g, x[bad][:3], y[bad][:3])
+    # a negative control: the fields are not trivially zero
+    assert np.max(np.abs(a["ras.ps"])) > 0 and np.max(np.abs(a["ras.nut"])) > 0
 
 
 def test_steady_homogeneous_shear_through_the_multiphase_ras_model(tmp_path):
