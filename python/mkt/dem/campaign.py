@@ -234,6 +234,9 @@ def _lock_holder(c: Campaign) -> str:
 
 
 class _Lock:
+    """The campaign's exclusive flock on ``workdir/campaign.lock`` holding the runner's
+    pid (any campaign with a ``workdir``); CampaignLocked if another process holds it."""
+
     def __init__(self, c: Campaign):
         self.path = _lock_path(c)
         self.fh = None
@@ -471,7 +474,10 @@ def _one_line(res: dict[str, Any]) -> str:
             f"tau/p={r['eta']['mean']:.4f}±{r['eta']['sem']:.2g}")
 
 
-def _install_signal_handlers(stop: threading.Event):
+def _install_signal_handlers(stop: threading.Event, label: str = "mkt dem"):
+    """SIGINT/SIGTERM set ``stop`` (engines are stopped, completed chunks kept; the
+    message starts with ``label``); a second signal raises KeyboardInterrupt.  Returns
+    the previous handlers (None outside the main thread: nothing installed)."""
     if threading.current_thread() is not threading.main_thread():
         return None
 
@@ -479,7 +485,7 @@ def _install_signal_handlers(stop: threading.Event):
         if stop.is_set():  # second signal: leave at once (engines die with their parent)
             raise KeyboardInterrupt
         stop.set()
-        print(f"\nmkt dem: {signal.Signals(signum).name} received: stopping the runs "
+        print(f"\n{label}: {signal.Signals(signum).name} received: stopping the runs "
               f"(completed chunks are kept; run again to resume)", file=sys.stderr)
 
     old = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}

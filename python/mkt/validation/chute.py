@@ -29,7 +29,6 @@ depth where one exists).
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any
@@ -37,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from ..fileio import save_figure
-from . import bvp
+from . import bvp, flow_data
 from .records import Record
 
 CASE = "chute"
@@ -51,28 +50,13 @@ MODEL_PAIRS = ((0.9, 0.5),)
 
 def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
     """Finished DEM chute results (status done) in ``data_dir``."""
-    out = []
-    for f in sorted(Path(data_dir).glob("*.json")) if Path(data_dir).is_dir() else []:
-        try:
-            d = json.loads(f.read_text())
-        except (OSError, json.JSONDecodeError):
-            continue
-        if isinstance(d, dict) and d.get("kind") == "chute" and d.get("status") == "done":
-            d["_file"] = str(f)
-            out.append(d)
-    return out
+    return flow_data.load_dem(data_dir, "chute")
 
 
 def _state(res: dict[str, Any]) -> dict[str, float]:
     c = res["case"]
     return {"theta": float(c["theta"]), "h": float(c["h"]), "e": float(c["e"]),
             "mu": float(c["mu"])}
-
-
-def _arr(prof: dict, q: str) -> tuple[np.ndarray, np.ndarray]:
-    m = np.array([np.nan if v is None else v for v in prof[q]["mean"]], dtype=float)
-    s = np.array([np.nan if v is None else v for v in prof[q]["sem"]], dtype=float)
-    return m, s
 
 
 def dem_values(res: dict[str, Any]) -> dict[str, tuple[float, float | None]]:
@@ -94,12 +78,8 @@ def dem_values(res: dict[str, Any]) -> dict[str, tuple[float, float | None]]:
         z = np.array(prof["z"], dtype=float) - 1.0
         sel = (z >= 0.25 * h) & (z <= 0.75 * h)
         for q, name in (("phi", "phi_core"), ("T", "T_core")):
-            if q in prof:
-                m, s = _arr(prof, q)
-                ok = sel & np.isfinite(m)
-                if ok.sum():
-                    out[name] = (float(np.mean(m[ok])),
-                                 float(np.sqrt(np.nansum(s[ok] ** 2)) / ok.sum()))
+            if q in prof and (c := flow_data.core_mean(prof, q, sel)) is not None:
+                out[name] = c
     return out
 
 
@@ -175,21 +155,14 @@ def _theta_brackets(results) -> dict[tuple, list]:
 
 
 # ---------------------------------------------------------------------------- figures
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
 def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Path) -> Path:
-    plt = _plt()
+    plt = flow_data.pyplot()
     fig, ax = plt.subplots(1, 3, figsize=(11, 3.6), sharey=True)
     if res is not None and res.get("profiles"):
         prof = res["profiles"]
         z = np.array(prof["z"], dtype=float) - 1.0
         for a, q in zip(ax, ("phi", "ux", "T")):
-            m, s = _arr(prof, q)
+            m, s = flow_data.profile(prof, q)
             a.errorbar(m, z, xerr=s, fmt="o", ms=3, color="k", label=f"DEM ({res.get('state')})")
     weight = ((res or {}).get("derived") or {}).get("weight_pressure")
     for v, c in zip(MODELS, ("C0", "C1", "C2")):
@@ -214,7 +187,7 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
 
 def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
     """Fr = ū/√(g cosθ h) against h: DEM points per θ and the model's (Fr ∝ h) lines."""
-    plt = _plt()
+    plt = flow_data.pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4))
     sel = [r for r in results if _state(r)["e"] == e and _state(r)["mu"] == mu]
     thetas = sorted({_state(r)["theta"] for r in sel}) or [22.0, 24.0, 26.0]
@@ -251,7 +224,7 @@ def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
 def plot_h_stop(results, e: float, mu: float, path: Path) -> Path:
     """h_stop(θ): DEM brackets (stopped / flowing runs) and the models' θ_stop (vertical:
     the local model flows at every depth above θ_stop)."""
-    plt = _plt()
+    plt = flow_data.pyplot()
     fig, ax = plt.subplots(figsize=(5, 4))
     sel = [r for r in results if _state(r)["e"] == e and _state(r)["mu"] == mu]
     for r in sel:

@@ -28,16 +28,14 @@ commits the convergence table to ``cases/couette1D/convergence.json``.
 from __future__ import annotations
 
 import json
-import math
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .. import model
 from ..fileio import atomic_write_text, save_figure
-from . import bvp
+from . import bvp, flow_data
 from .records import Record
 
 CASE = "couette"
@@ -53,22 +51,7 @@ MODEL_CURVES = ((0.9, 0.5, 20.0, 0.3), (0.9, 0.5, 20.0, 0.5))
 # ---------------------------------------------------------------------------- DEM
 def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
     """Finished DEM Couette results (status done) in ``data_dir``, sorted by key."""
-    out = []
-    for f in sorted(Path(data_dir).glob("*.json")) if Path(data_dir).is_dir() else []:
-        try:
-            d = json.loads(f.read_text())
-        except (OSError, json.JSONDecodeError):
-            continue
-        if isinstance(d, dict) and d.get("kind") == "couette" and d.get("status") == "done":
-            d["_file"] = str(f)
-            out.append(d)
-    return out
-
-
-def _arr(prof: dict, q: str) -> tuple[np.ndarray, np.ndarray]:
-    m = np.array([np.nan if v is None else v for v in prof[q]["mean"]], dtype=float)
-    s = np.array([np.nan if v is None else v for v in prof[q]["sem"]], dtype=float)
-    return m, s
+    return flow_data.load_dem(data_dir, "couette")
 
 
 def dem_core(res: dict[str, Any], frac: float = 0.5) -> dict[str, tuple[float, float]]:
@@ -82,15 +65,10 @@ def dem_core(res: dict[str, Any], frac: float = 0.5) -> dict[str, tuple[float, f
     out: dict[str, tuple[float, float]] = {}
     for q, name in (("phi", "phi_core"), ("T", "T_core"), ("p", "p_core"), ("tau", "tau_core"),
                     ("tau_over_p", "tau_over_p_core")):
-        if q not in prof:
-            continue
-        m, s = _arr(prof, q)
-        ok = sel & np.isfinite(m)
-        if ok.sum():
-            out[name] = (float(np.mean(m[ok])),
-                         float(np.sqrt(np.nansum(s[ok] ** 2)) / ok.sum()))
+        if q in prof and (c := flow_data.core_mean(prof, q, sel)) is not None:
+            out[name] = c
     if "ux" in prof:
-        m, s = _arr(prof, "ux")
+        m, s = flow_data.profile(prof, "ux")
         ok = sel & np.isfinite(m)
         if ok.sum() >= 3:
             A = np.vstack([z[ok] - zmid, np.ones(ok.sum())]).T
@@ -159,10 +137,7 @@ def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> 
 # ---------------------------------------------------------------------------- figures
 def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Path) -> Path:
     """φ, u, T across the gap: DEM (if any) and the three model variants."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = flow_data.pyplot()
     fig, ax = plt.subplots(1, 3, figsize=(11, 3.6), sharey=True)
     H = state["H"]
     if res is not None:
@@ -170,7 +145,7 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
         z = np.array(prof["z"], dtype=float)
         z0 = 0.5 * (np.nanmin(z) + np.nanmax(z)) - 0.5 * H
         for a, q in zip(ax, ("phi", "ux", "T")):
-            m, s = _arr(prof, q)
+            m, s = flow_data.profile(prof, q)
             a.errorbar(m, z - z0, xerr=s, fmt="o", ms=3, color="k", label="DEM")
     colours = {"paper": "C0", "refit": "C1", "stock": "C2"}
     for v in MODELS:
@@ -197,10 +172,7 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
 
 
 def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = flow_data.pyplot()
     fig, ax = plt.subplots(figsize=(5, 3.8))
     for k, series in enumerate(conv.get("series", [])):
         ns = [r["n"] for r in series["rows"]]
