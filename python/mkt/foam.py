@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["ROOT", "PLATFORM_VARIABLE", "SetupError", "platform_dir", "lib_dir",
-           "openfoam_env", "export_openfoam_env", "is_time", "time_dirs", "latest_time",
+           "openfoam_env", "export_openfoam_env", "write_foam_dict", "is_time", "time_dirs", "latest_time",
            "read_field", "cell_centres", "load_series", "run_tool", "run_with_progress",
            "execution"]
 
@@ -117,6 +117,29 @@ def export_openfoam_env() -> None:
     utilities that foamlib runs itself (``postProcess -func writeCellCentres``)."""
     for key, value in _FOAM_DEFAULTS.items():
         os.environ.setdefault(key, value)
+
+
+_DICT_HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
+  {note}
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       {cls};
+    object      {obj};
+}}
+
+"""
+
+
+def write_foam_dict(path: Path, body: str, cls: str = "dictionary",
+                    note: str = "written by mkt") -> None:
+    """An OpenFOAM dictionary or field file: the FoamFile header (``class`` cls,
+    ``object`` the file name, ``note`` in the banner comment), then ``body``; the
+    parent folders are made."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(_DICT_HEADER.format(note=note, cls=cls, obj=path.name) + body + "\n")
 
 
 # =============================================================================

@@ -53,8 +53,23 @@ GRID_KEYS = {"phi", "e", "mu"}
 PROGRESS_POLL = 2.0  # s between reads of the progress files of remote (Dask) points
 
 
+class PointFiles:
+    """Per-point seed, result file and work directory of a campaign with ``seed``,
+    ``output`` and ``workdir`` (the points are anything with a ``key``)."""
+
+    def seed_for(self, sp: Any) -> int:
+        """The point's seed: the next prime after seed + crc32(key) mod 1e6."""
+        return next_prime(self.seed + zlib.crc32(sp.key.encode()) % 1_000_000)
+
+    def result_path(self, sp: Any) -> Path:
+        return self.output / f"{sp.key}.json"
+
+    def point_workdir(self, sp: Any) -> Path:
+        return self.workdir / sp.key
+
+
 @dataclass
-class Campaign:
+class Campaign(PointFiles):
     name: str
     path: Path
     points: list[StatePoint]
@@ -65,15 +80,6 @@ class Campaign:
     seed: int = 10007
     description: str = ""
     raw: dict[str, Any] = field(default_factory=dict)
-
-    def seed_for(self, sp: StatePoint) -> int:
-        return next_prime(self.seed + zlib.crc32(sp.key.encode()) % 1_000_000)
-
-    def result_path(self, sp: StatePoint) -> Path:
-        return self.output / f"{sp.key}.json"
-
-    def point_workdir(self, sp: StatePoint) -> Path:
-        return self.workdir / sp.key
 
 
 def resolve_campaign_path(spec: str | Path) -> Path:
@@ -95,17 +101,24 @@ def _as_list(name: str, v: Any) -> list:
     return v
 
 
-def load_campaign(spec: str | Path) -> Campaign:
-    """Parse and validate a campaign file; raises ValueError with a clear message."""
-    path = resolve_campaign_path(spec)
+def read_campaign_toml(path: Path, top_keys: set[str]) -> dict[str, Any]:
+    """The tables of a campaign file; ValueError for malformed TOML or a top-level key
+    not in ``top_keys``."""
     try:
         raw = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"campaign file {path}: malformed TOML: {exc}") from None
-    unknown = sorted(set(raw) - TOP_KEYS)
+    unknown = sorted(set(raw) - top_keys)
     if unknown:
         raise ValueError(f"campaign file {path}: unknown key(s) {unknown}; valid keys are "
-                         f"{sorted(TOP_KEYS)}")
+                         f"{sorted(top_keys)}")
+    return raw
+
+
+def load_campaign(spec: str | Path) -> Campaign:
+    """Parse and validate a campaign file; raises ValueError with a clear message."""
+    path = resolve_campaign_path(spec)
+    raw = read_campaign_toml(path, TOP_KEYS)
     name = raw.get("name", path.stem)
     if not isinstance(name, str) or not name or "/" in name:
         raise ValueError(f"campaign name = {name!r} is invalid: expected a non-empty string "

@@ -31,6 +31,29 @@ def _real(name: str, value: Any) -> float:
     return v
 
 
+def check_numbers(obj: Any, skip: tuple[str, ...] = ()) -> None:
+    """ValueError naming the field unless every field of the (frozen) dataclass ``obj``
+    not in ``skip`` is an integer (fields typed ``int``) or a finite real (the others,
+    stored as float)."""
+    for f in fields(obj):
+        if f.name in skip:
+            continue
+        v = getattr(obj, f.name)
+        if f.type in ("int",):
+            if isinstance(v, bool) or not isinstance(v, int):
+                raise ValueError(f"{f.name} = {v!r} is invalid: expected an integer")
+        else:
+            object.__setattr__(obj, f.name, _real(f.name, v))
+
+
+def check_names(cls: type, data: dict[str, Any]) -> None:
+    """ValueError listing the keys of ``data`` that are not fields of dataclass ``cls``."""
+    names = {f.name for f in fields(cls)}
+    unknown = sorted(set(data) - names)
+    if unknown:
+        raise ValueError(f"unknown run setting(s) {unknown}: valid names are {sorted(names)}")
+
+
 def is_prime(n: int) -> bool:
     """Deterministic primality test (trial division; n is small)."""
     if n < 2:
@@ -136,21 +159,15 @@ class RunSettings:
     mser_batch_strain: float = 0.1
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if f.name == "target_quantities":
-                if isinstance(v, str) or not all(isinstance(q, str) for q in v):
-                    raise ValueError(f"target_quantities = {v!r} is invalid: "
-                                     f"expected a list drawn from {TARGET_QUANTITIES}")
-                bad = [q for q in v if q not in TARGET_QUANTITIES]
-                _check("target_quantities", list(v), not bad and len(v) > 0,
-                       f"a non-empty subset of {list(TARGET_QUANTITIES)}")
-                object.__setattr__(self, f.name, tuple(v))
-            elif f.type in ("int",):
-                if isinstance(v, bool) or not isinstance(v, int):
-                    raise ValueError(f"{f.name} = {v!r} is invalid: expected an integer")
-            else:
-                object.__setattr__(self, f.name, _real(f.name, v))
+        v = self.target_quantities
+        if isinstance(v, str) or not all(isinstance(q, str) for q in v):
+            raise ValueError(f"target_quantities = {v!r} is invalid: "
+                             f"expected a list drawn from {TARGET_QUANTITIES}")
+        bad = [q for q in v if q not in TARGET_QUANTITIES]
+        _check("target_quantities", list(v), not bad and len(v) > 0,
+               f"a non-empty subset of {list(TARGET_QUANTITIES)}")
+        object.__setattr__(self, "target_quantities", tuple(v))
+        check_numbers(self, skip=("target_quantities",))
         _check("n_particles", self.n_particles, 2 <= self.n_particles <= 10_000_000,
                "2 <= n_particles <= 1e7")
         _check("kn_star", self.kn_star, self.kn_star > 0, "kn_star > 0")
@@ -196,10 +213,7 @@ class RunSettings:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "RunSettings":
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown run setting(s) {unknown}: valid names are {sorted(names)}")
+        check_names(cls, data)
         kw = dict(data)
         if "target_quantities" in kw and isinstance(kw["target_quantities"], list):
             kw["target_quantities"] = tuple(kw["target_quantities"])

@@ -30,16 +30,14 @@ import datetime as _dt
 import sys
 import threading
 import time
-import tomllib
-import zlib
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..dem.campaign import (CampaignLocked, _install_signal_handlers, _Lock,
-                            _restore_signal_handlers)
+from ..dem.campaign import (CampaignLocked, PointFiles, _install_signal_handlers, _Lock,
+                            _restore_signal_handlers, read_campaign_toml)
 from ..dem.inputs import REPO_ROOT
-from ..dem.params import StatePoint, is_prime, next_prime
+from ..dem.params import StatePoint, is_prime
 from ..dem.store import atomic_write_json, read_json
 from .dem_cooling_analysis import (ONSET_DENSITY, ONSET_ENERGY_FRACTION,  # noqa: F401
                                    START_GROWTH, Analysis, S_hard_sphere, analyse, coarse,
@@ -60,7 +58,9 @@ GRID_KEYS = {"phi", "e", "mu", "n_particles"}
 
 
 @dataclass
-class CoolingCampaign:
+class CoolingCampaign(PointFiles):
+    """A cooling campaign file: its points (sorted), settings and folders."""
+
     name: str
     path: Path
     points: list[CoolingPoint]
@@ -71,29 +71,13 @@ class CoolingCampaign:
     description: str = ""
     raw: dict[str, Any] = field(default_factory=dict)
 
-    def seed_for(self, cp: CoolingPoint) -> int:
-        return next_prime(self.seed + zlib.crc32(cp.key.encode()) % 1_000_000)
-
-    def result_path(self, cp: CoolingPoint) -> Path:
-        return self.output / f"{cp.key}.json"
-
-    def point_workdir(self, cp: CoolingPoint) -> Path:
-        return self.workdir / cp.key
-
 
 def load_campaign(path: str | Path = CAMPAIGN_FILE) -> CoolingCampaign:
     """Parse and validate a cooling campaign file (TOML); ValueError with a clear message."""
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"cooling campaign file {str(path)!r} not found")
-    try:
-        raw = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"campaign file {path}: malformed TOML: {exc}") from None
-    unknown = sorted(set(raw) - TOP_KEYS)
-    if unknown:
-        raise ValueError(f"campaign file {path}: unknown key(s) {unknown}; valid keys are "
-                         f"{sorted(TOP_KEYS)}")
+    raw = read_campaign_toml(path, TOP_KEYS)
     settings = CoolingSettings.from_dict(raw.get("run", {}))
     grids = raw.get("grid")
     if not grids:

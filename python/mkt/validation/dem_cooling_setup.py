@@ -7,10 +7,11 @@ contact parameters of the shear calibration with the velocity scale √T0 in pla
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from typing import Any
 
-from ..dem.params import ContactParameters, RunSettings, StatePoint
+from ..dem.params import (ContactParameters, RunSettings, StatePoint, _check, check_names,
+                          check_numbers)
 
 SCHEMA = "mkt.validation.cooling.dem/1"
 
@@ -54,12 +55,7 @@ class CoolingSettings:
     equilibration_collisions: float = 10.0
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise ValueError(f"{f.name} = {v!r} is invalid: expected a finite number")
-            if f.type == "int" and not isinstance(v, int):
-                raise ValueError(f"{f.name} = {v!r} is invalid: expected an integer")
+        check_numbers(self)
         checks = [("n_particles", self.n_particles >= 8, "n_particles >= 8"),
                   ("kn_star", self.kn_star >= 1e4, "kn_star >= 1e4"),
                   ("kt_over_kn", self.kt_over_kn >= 0, "kt_over_kn >= 0"),
@@ -79,16 +75,11 @@ class CoolingSettings:
                   ("equilibration_collisions", self.equilibration_collisions >= 0,
                    "equilibration_collisions >= 0")]
         for name, ok, valid in checks:
-            if not ok:
-                raise ValueError(f"{name} = {getattr(self, name)!r} is invalid: "
-                                 f"valid range is {valid}")
+            _check(name, getattr(self, name), ok, valid)
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "CoolingSettings":
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown run setting(s) {unknown}: valid names are {sorted(names)}")
+        check_names(cls, data)
         return cls(**data)
 
     def to_dict(self) -> dict[str, Any]:

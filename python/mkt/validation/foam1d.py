@@ -21,7 +21,6 @@ run's own fields.
 from __future__ import annotations
 
 import math
-import os
 import re
 import shutil
 import subprocess
@@ -31,7 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..params import DEFAULT, Parameters
+from ..foam import openfoam_env, write_foam_dict
+from ..params import Parameters
 from ..tables import coefficient_dictionary
 from . import bvp
 
@@ -40,24 +40,11 @@ REPO = bvp.REPO
 RHO_GAS = 1e5 * 28.9 / (8314.47 * 300.0)
 MU_GAS = 1e-12
 
-_HEADER = """\
-/*--------------------------------*- C++ -*----------------------------------*\\
-  mkt: 1-D plane Couette (python/mkt/validation/foam1d.py)
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    object      {obj};
-}}
-
-"""
+_NOTE = "mkt: 1-D plane Couette (python/mkt/validation/foam1d.py)"
 
 
 def _write(path: Path, body: str, cls: str = "dictionary") -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(_HEADER.format(cls=cls, obj=path.name) + body + "\n")
+    write_foam_dict(path, body, cls, note=_NOTE)
 
 
 @dataclass(frozen=True)
@@ -339,22 +326,13 @@ internalField nonuniform List<vector> {c.n}
             "    \"(bottom|top)\" { type fixedFluxPressure; value uniform 1e5; }\n")
 
 
-def _env() -> dict[str, str]:
-    env = dict(os.environ)
-    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    env.setdefault("WM_PROJECT_VERSION", "v1912")
-    lib = str(REPO / "platform" / "lib")
-    env["LD_LIBRARY_PATH"] = lib + (":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
-    return env
-
-
 def run_case(case: Path, nice: int = 10) -> float:
     """blockMesh and twoPhaseEulerFoam in ``case``; returns the wall time (s)."""
     t0 = time.perf_counter()
     for app in ("blockMesh", "twoPhaseEulerFoam"):
         with open(case / f"log.{app}", "w") as log:
             r = subprocess.run(["nice", "-n", str(nice), app], cwd=case, stdout=log,
-                               stderr=subprocess.STDOUT, env=_env())
+                               stderr=subprocess.STDOUT, env=openfoam_env())
         if r.returncode != 0:
             tail = (case / f"log.{app}").read_text()[-2000:]
             raise RuntimeError(f"{app} failed in {case} (exit {r.returncode}):\n{tail}")

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import foam
 from ..foam import SetupError, openfoam_env, platform_dir, run_tool
 
 __all__ = ["FAMILIES", "repo_root", "platform_dir", "find_app", "plugin_library",
@@ -51,20 +52,6 @@ def plugin_library(family: str) -> Path:
 
 
 # ----------------------------------------------------------------------------- I/O
-_HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
-  written by mkt verify
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    object      {obj};
-}}
-
-"""
-
-
 def foam_list(values: np.ndarray) -> str:
     """An OpenFOAM scalar list with every double written exactly (repr)."""
     v = np.asarray(values, dtype=np.float64).ravel()
@@ -73,8 +60,8 @@ def foam_list(values: np.ndarray) -> str:
 
 
 def write_foam_dict(path: Path, body: str, cls: str = "dictionary") -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(_HEADER.format(cls=cls, obj=path.name) + body + "\n")
+    """:func:`mkt.foam.write_foam_dict` with the banner ``written by mkt verify``."""
+    foam.write_foam_dict(path, body, cls, note="written by mkt verify")
 
 
 def make_chain_case(case: Path, n: int) -> None:
