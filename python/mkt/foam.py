@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["ROOT", "PLATFORM_VARIABLE", "SetupError", "platform_dir", "lib_dir",
-           "openfoam_env", "export_openfoam_env", "write_foam_dict", "is_time", "time_dirs", "latest_time",
+           "openfoam_env", "export_openfoam_env", "write_foam_dict", "ras_dictionary", "is_time", "time_dirs", "latest_time",
            "read_field", "cell_centres", "load_series", "run_tool", "run_with_progress",
            "execution"]
 
@@ -140,6 +140,15 @@ def write_foam_dict(path: Path, body: str, cls: str = "dictionary",
     parent folders are made."""
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(_DICT_HEADER.format(note=note, cls=cls, obj=path.name) + body + "\n")
+
+
+def ras_dictionary(model: str, coeffs: str) -> str:
+    """The body of a phase's ``turbulenceProperties`` selecting the RAS model ``model``
+    (turbulence on, coefficients printed) with the lines ``coeffs`` (already indented
+    by 8) in its ``<model>Coeffs`` sub-dictionary."""
+    return (f"simulationType  RAS;\nRAS\n{{\n    RASModel        {model};\n"
+            f"    turbulence      on;\n    printCoeffs     on;\n    {model}Coeffs\n    {{\n"
+            f"{coeffs}\n    }}\n}}\n")
 
 
 # =============================================================================

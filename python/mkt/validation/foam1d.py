@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..foam import openfoam_env, write_foam_dict
+from ..foam import openfoam_env, ras_dictionary, write_foam_dict
 from ..params import Parameters
 from ..tables import coefficient_dictionary
 from . import bvp
@@ -125,15 +125,7 @@ RAS
 """
     body = "\n".join("        " + ln for ln in coefficient_dictionary(params).splitlines()
                      if not ln.startswith(("/*", "\\*", "  ")))
-    return f"""\
-simulationType  RAS;
-RAS
-{{
-    RASModel        ChialvoSundaresan;
-    turbulence      on;
-    printCoeffs     on;
-    ChialvoSundaresanCoeffs
-    {{
+    return ras_dictionary("ChialvoSundaresan", f"""\
 {body}
         e                       {c.e!r};
         mu                      {c.mu!r};
@@ -143,10 +135,7 @@ RAS
         residualAlpha           1e-4;
         maxNut                  1000;
         frictionalStressModel   none;
-        writeDiagnostics        on;
-    }}
-}}
-"""
+        writeDiagnostics        on;""")
 
 
 def _patches(walls: str, cyc: str = "type cyclic;") -> str:

@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import model
+from ..foam import ras_dictionary
 from ..params import Parameters
 from . import compare as cmp
 from . import points as pts_mod
@@ -94,15 +95,8 @@ def _write_case(case: Path, params_body: str, g: Group, phi, T, gd,
     (case / "constant" / "phaseProperties").write_text(
         (tmpl / f"phaseProperties.{family}").read_text())
     body = "\n".join("        " + ln for ln in params_body.splitlines())
-    runner.write_foam_dict(case / "constant" / "turbulenceProperties.particles", f"""\
-simulationType  RAS;
-RAS
-{{
-    RASModel        ChialvoSundaresan;
-    turbulence      on;
-    printCoeffs     on;
-    ChialvoSundaresanCoeffs
-    {{
+    runner.write_foam_dict(case / "constant" / "turbulenceProperties.particles",
+                           ras_dictionary("ChialvoSundaresan", f"""\
 {body}
 {"        continuousPhase         air;" if family == "multiphase" else ""}
         e                       {g.e!r};
@@ -112,10 +106,7 @@ RAS
         residualAlpha           1e-4;
         maxNut                  {MAX_NUT!r};
         frictionalStressModel   none;
-        writeDiagnostics        on;
-    }}
-}}
-""")
+        writeDiagnostics        on;"""))
     ctrl = case / "system" / "controlDict"
     ctrl.write_text(ctrl.read_text().replace("deltaT          1;", "deltaT          1e-30;")
                     .replace("application     mktEvaluateClosures;",
