@@ -60,7 +60,7 @@ def _cmd_status(args: argparse.Namespace) -> int:
 
 def _cmd_check(args: argparse.Namespace) -> int:
     from .flowcampaign import load_flow_campaign
-    from .flows import FlowSetup
+    from .flowcases import FlowSetup
 
     c = load_flow_campaign(args.campaign)
     print(f"campaign {c.name}: {c.kind}, {len(c.cases)} cases, box {c.settings.lx:g} x "

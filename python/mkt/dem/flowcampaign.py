@@ -15,8 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .flows import (FLOW_SCHEMA, KINDS, FlowCase, FlowSettings, FlowSetup, reanalyse_flow,
-                    run_flow)
+from .flowcases import FLOW_SCHEMA, KINDS, FlowCase, FlowSettings, FlowSetup
+from .flows import reanalyse_flow, run_flow
 from .params import next_prime
 from .runner import PointInterrupted
 from .store import atomic_write_json, read_json

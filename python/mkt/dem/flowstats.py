@@ -18,7 +18,7 @@ from .stats import blocking, ratio_blocking, steady_start
 from .walls import sphere_volume_below
 
 if TYPE_CHECKING:  # annotations only (mkt.dem.flows imports this module)
-    from .flows import FlowCase, FlowSettings, FlowSetup
+    from .flowcases import FlowCase, FlowSettings, FlowSetup
 
 N_RECORD_COLUMNS = 11    # step, F_bottom(3), F_top(3), ke, vcm(3)
 BIN_FIELDS = ("n", "vol", "vx", "vy", "vz", "vxx", "vyy", "vzz", "vxz",
