@@ -13,23 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from .params import restitution_to_gamman
+from .params import _check, _real, check_names, check_numbers, restitution_to_gamman
 
 FLOW_SCHEMA = "mkt.dem.flow/1"
 PROGRESS_VERSION = 1
 KINDS = ("couette", "chute")
 PHI_REF = 0.6            # chute: depth h by particle count at this solids fraction
-
-
-def _check(name: str, value: Any, ok: bool, valid: str) -> None:
-    if not ok:
-        raise ValueError(f"{name} = {value!r} is invalid: valid range is {valid}")
-
-
-def _real(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ValueError(f"{name} = {value!r} is invalid: expected a finite number")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -141,13 +130,10 @@ class FlowSettings:
     ranks: int = 1
 
     def __post_init__(self) -> None:
+        check_numbers(self)
         for f in fields(self):
-            v = getattr(self, f.name)
             if f.type in ("int",):
-                if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                    raise ValueError(f"{f.name} = {v!r} is invalid: expected an integer >= 1")
-            else:
-                object.__setattr__(self, f.name, _real(f.name, v))
+                _check(f.name, getattr(self, f.name), getattr(self, f.name) >= 1, f"{f.name} >= 1")
         _check("lx", self.lx, self.lx >= 3.0, "lx >= 3 (particle diameters)")
         _check("ly", self.ly, self.ly >= 3.0, "ly >= 3 (particle diameters)")
         _check("kn_star", self.kn_star, self.kn_star >= 1e4, "kn_star >= 1e4")
@@ -167,10 +153,7 @@ class FlowSettings:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "FlowSettings":
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown run setting(s) {unknown}: valid names are {sorted(names)}")
+        check_names(cls, data)
         return cls(**data)
 
 
