@@ -41,7 +41,7 @@ import numpy as np
 from . import engine as _engine
 from .inputs import render
 from .runner import (PointInterrupted, RunFailed, _chunk_files, _cleanup_incomplete,
-                     _dangerous_builds, _mkt_version, _now)
+                     _dangerous_builds, _mkt_version, _now, open_progress)
 from .flowcases import (FLOW_SCHEMA, PROGRESS_VERSION, TRAJECTORY_SETTINGS, FlowCase,
                         FlowSettings, FlowSetup)
 from .flowstats import (BIN_FIELDS, N_RECORD_COLUMNS, GlobalSeries, Window, _entry,
@@ -206,19 +206,10 @@ def run_flow(case: FlowCase, fs: FlowSettings, seed: int, workdir: Path, *,
     engine = engine or _engine.find_engine()
     _engine.kill_stale(workdir / "engine.pid")
     prog_file = workdir / "progress.json"
-    prog: dict[str, Any] = {}
-    if prog_file.exists():
-        prog = read_json(prog_file)
-        if (prog.get("trajectory") != _identity(fs) or prog.get("seed") != seed
-                or prog.get("case") != case.to_dict() or prog.get("version") != PROGRESS_VERSION):
-            raise ValueError(f"work directory {workdir} holds a run of {prog.get('case')} with "
-                             f"seed {prog.get('seed')} and settings {prog.get('trajectory')}, "
-                             f"not the requested ones; delete it to start over")
-    if not prog:
-        prog = {"version": PROGRESS_VERSION, "case": case.to_dict(), "trajectory": _identity(fs),
-                "seed": seed, "chunks_done": 0, "wall_time": 0.0, "dangerous_builds": 0,
-                "last_step": 0, "started": _now(), "n_atoms": None}
-        atomic_write_json(prog_file, prog)
+    prog = open_progress(workdir, {"version": PROGRESS_VERSION, "case": case.to_dict(),
+                                   "trajectory": _identity(fs), "seed": seed},
+                         {"chunks_done": 0, "wall_time": 0.0, "dangerous_builds": 0,
+                          "last_step": 0, "started": _now(), "n_atoms": None})
     _cleanup(workdir, prog["chunks_done"])
     edges = su.edges
     recs, steps, sums = _load_chunks(workdir, prog["chunks_done"], edges)

@@ -42,6 +42,30 @@ TRAJECTORY_SETTINGS = ("n_particles", "kn_star", "kt_over_kn", "dt_fraction", "d
                        "samples_per_record", "velocity_noise", "skin_fraction")
 
 
+def open_progress(workdir: Path, identity: dict[str, Any], fresh: dict[str, Any]
+                  ) -> dict[str, Any]:
+    """The progress record of a point's work directory (``progress.json``).
+
+    An existing record must hold ``identity`` (the entries that fix the simulated
+    trajectory: state, settings, seed, format version), otherwise ValueError: its chunks
+    cannot be continued. A new one is ``identity`` plus ``fresh`` (the counters), written
+    atomically. Used by every chunked DEM runner (shear, wall-bounded flows, cooling).
+    """
+    prog_file = workdir / "progress.json"
+    if prog_file.exists():
+        prog = read_json(prog_file)
+        if any(prog.get(k) != v for k, v in identity.items()):
+            held = {k: prog.get(k) for k in identity}
+            raise ValueError(
+                f"work directory {workdir} holds a run of {held}, which differs from the "
+                f"requested {identity}; delete the directory to start this point over, or "
+                f"use another workdir")
+        return prog
+    prog = {**identity, **fresh}
+    atomic_write_json(prog_file, prog)
+    return prog
+
+
 def _identity(rs: RunSettings) -> dict[str, Any]:
     d = rs.to_dict()
     return {k: d[k] for k in TRAJECTORY_SETTINGS}
@@ -220,21 +244,10 @@ def run_point(sp: StatePoint, rs: RunSettings, seed: int, workdir: Path, *,
     engine = engine or _engine.find_engine()
     _engine.kill_stale(workdir / "engine.pid")
     prog_file = workdir / "progress.json"
-    prog: dict[str, Any] = {}
-    if prog_file.exists():
-        prog = read_json(prog_file)
-        if (prog.get("trajectory") != _identity(rs) or prog.get("seed") != seed
-                or prog.get("state") != _state(sp) or prog.get("version") != PROGRESS_VERSION):
-            raise ValueError(
-                f"work directory {workdir} holds a run of {prog.get('state')} with seed "
-                f"{prog.get('seed')} and trajectory settings {prog.get('trajectory')}, which "
-                f"differ from the requested ones ({_state(sp)}, seed {seed}, {_identity(rs)}); "
-                f"delete the directory to start this point over, or use another workdir")
-    if not prog:
-        prog = {"version": PROGRESS_VERSION, "state": _state(sp), "trajectory": _identity(rs),
-                "seed": seed, "chunks_done": 0, "wall_time": 0.0, "dangerous_builds": 0,
-                "started": _now()}
-        atomic_write_json(prog_file, prog)
+    prog = open_progress(workdir, {"version": PROGRESS_VERSION, "state": _state(sp),
+                                   "trajectory": _identity(rs), "seed": seed},
+                         {"chunks_done": 0, "wall_time": 0.0, "dangerous_builds": 0,
+                          "started": _now()})
     _cleanup_incomplete(workdir, prog["chunks_done"])
 
     expected = cp.steps_per_chunk // cp.steps_per_record

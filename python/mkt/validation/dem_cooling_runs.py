@@ -21,6 +21,7 @@ from ..dem import engine as _engine
 from ..dem.initial import random_packing
 from ..dem.inputs import render
 from ..dem.params import ContactParameters, next_prime
+from ..dem.runner import open_progress
 from ..dem.store import atomic_write_json, read_json
 from .dem_cooling_analysis import (ONSET_DENSITY, ONSET_ENERGY_FRACTION, START_GROWTH,
                                    Analysis, analyse, coarse, read_dump, read_samples)
@@ -153,13 +154,8 @@ def _run_replica(cp: CoolingPoint, cs: CoolingSettings, seed: int, wd: Path, eng
                 "settings": {k: v for k, v in cs.to_dict().items() if k not in STOPPING_RULES},
                 "nsteps": nsteps, "version": PROGRESS_VERSION}
     pf = wd / "progress.json"
-    prog = read_json(pf) if pf.exists() else {}
-    if prog and prog.get("identity") != identity:
-        raise ValueError(f"work directory {wd} holds a run with other settings "
-                         f"({prog.get('identity')}); delete it to start this point over")
-    if not prog:
-        prog = {"identity": identity, "chunks_done": 0, "wall_time": 0.0, "started": _now()}
-        atomic_write_json(pf, prog)
+    prog = open_progress(wd, {"identity": identity},
+                         {"chunks_done": 0, "wall_time": 0.0, "started": _now()})
     _cleanup(wd, prog["chunks_done"])
     while True:
         k = prog["chunks_done"]
