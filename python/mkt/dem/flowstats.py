@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .samples import dump_frames, read_columns
 from .stats import blocking, ratio_blocking, steady_start
 from .walls import sphere_volume_below
 
@@ -30,16 +31,7 @@ BIN_FIELDS = ("n", "vol", "vx", "vy", "vz", "vxx", "vyy", "vzz", "vxz",
 
 def read_flow_records(path: Path) -> np.ndarray:
     """fix ave/time records of templates/flow.in: (n, 11) array."""
-    rows = []
-    with open(path) as fh:
-        for line in fh:
-            if not line.strip() or line.lstrip().startswith("#"):
-                continue
-            parts = line.split()
-            if len(parts) != N_RECORD_COLUMNS:
-                raise ValueError(f"{path}: malformed record line {line.strip()!r}")
-            rows.append([float(p) for p in parts])
-    return np.array(rows, dtype=float).reshape(-1, N_RECORD_COLUMNS)
+    return read_columns(path, N_RECORD_COLUMNS)
 
 
 def bin_dump(path: Path, edges: np.ndarray, mass: float, radius: float = 0.5,
@@ -55,39 +47,25 @@ def bin_dump(path: Path, edges: np.ndarray, mass: float, radius: float = 0.5,
     """
     steps, out = [], []
     nb = len(edges) - 1
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            j = i + 4
-            while not lines[j].startswith("ITEM: ATOMS"):
-                j += 1
-            block = lines[j + 1:j + 1 + n]
-            i = j + 1 + n
-            if step <= after_step:
-                continue
-            a = np.array([ln.split() for ln in block], dtype=float).reshape(n, 9)
-            z, v, s = a[:, 1], a[:, 2:5], a[:, 5:9]
-            idx = np.searchsorted(edges, z, side="right") - 1
-            ok = (idx >= 0) & (idx < nb)
-            res = np.zeros((nb, len(BIN_FIELDS)))
-            ii = idx[ok]
-            cols = [np.ones(ok.sum()), None, v[ok, 0], v[ok, 1], v[ok, 2],
-                    v[ok, 0] ** 2, v[ok, 1] ** 2, v[ok, 2] ** 2, v[ok, 0] * v[ok, 2],
-                    s[ok, 0], s[ok, 1], s[ok, 2], s[ok, 3],
-                    z[ok], z[ok] ** 2, z[ok] * v[ok, 0], z[ok] * v[ok, 2]]
-            for c, col in enumerate(cols):
-                if col is not None:
-                    res[:, c] = np.bincount(ii, weights=col, minlength=nb)
-            below = sphere_volume_below(z[:, None], radius, edges[None, :])
-            res[:, 1] = (below[:, 1:] - below[:, :-1]).sum(axis=0)
-            steps.append(step)
-            out.append(res)
-        else:
-            i += 1
+    for step, a in dump_frames(path):
+        if step <= after_step:
+            continue
+        z, v, s = a[:, 1], a[:, 2:5], a[:, 5:9]
+        idx = np.searchsorted(edges, z, side="right") - 1
+        ok = (idx >= 0) & (idx < nb)
+        res = np.zeros((nb, len(BIN_FIELDS)))
+        ii = idx[ok]
+        cols = [np.ones(ok.sum()), None, v[ok, 0], v[ok, 1], v[ok, 2],
+                v[ok, 0] ** 2, v[ok, 1] ** 2, v[ok, 2] ** 2, v[ok, 0] * v[ok, 2],
+                s[ok, 0], s[ok, 1], s[ok, 2], s[ok, 3],
+                z[ok], z[ok] ** 2, z[ok] * v[ok, 0], z[ok] * v[ok, 2]]
+        for c, col in enumerate(cols):
+            if col is not None:
+                res[:, c] = np.bincount(ii, weights=col, minlength=nb)
+        below = sphere_volume_below(z[:, None], radius, edges[None, :])
+        res[:, 1] = (below[:, 1:] - below[:, :-1]).sum(axis=0)
+        steps.append(step)
+        out.append(res)
     return np.array(steps, dtype=np.int64), np.array(out).reshape(-1, nb, len(BIN_FIELDS))
 
 
@@ -342,20 +320,7 @@ def layer_thickness(prof: dict[str, Any]) -> float | None:
 def read_wall_dump(path: Path) -> list[np.ndarray]:
     """Snapshots of the wall dump (templates/flow.in): arrays of id type x y z vx vy vz
     omegax omegay omegaz, one per snapshot."""
-    snaps, lines = [], Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: NUMBER OF ATOMS"):
-            n = int(lines[i + 1])
-            j = i + 2
-            while not lines[j].startswith("ITEM: ATOMS"):
-                j += 1
-            snaps.append(np.array([ln.split() for ln in lines[j + 1:j + 1 + n]],
-                                  dtype=float).reshape(n, 11))
-            i = j + 1 + n
-        else:
-            i += 1
-    return snaps
+    return [a for _, a in dump_frames(path)]
 
 
 def wall_velocity_error(snaps: list[np.ndarray], wall_speed: float) -> float:

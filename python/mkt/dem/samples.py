@@ -22,6 +22,7 @@ because Lees-Edwards shear conserves the peculiar momentum, see ``drift``.)
 """
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,19 +31,48 @@ import numpy as np
 N_COLUMNS = 12  # step + 11 values
 
 
-def read_records(path: Path | str) -> np.ndarray:
-    """Read a fix ave/time file; returns an (n, 12) float array (may have 0 rows)."""
+def read_columns(path: Path | str, n_columns: int) -> np.ndarray:
+    """Read a fix ave/time file of ``n_columns`` columns (comment lines skipped); returns
+    an (n, n_columns) float array (may have 0 rows). A line of another width is an error."""
     rows = []
     with open(path) as fh:
         for line in fh:
             if not line.strip() or line.lstrip().startswith("#"):
                 continue
             parts = line.split()
-            if len(parts) != N_COLUMNS:
+            if len(parts) != n_columns:
                 raise ValueError(f"{path}: malformed record line {line.strip()!r} "
-                                 f"({len(parts)} columns, expected {N_COLUMNS})")
+                                 f"({len(parts)} columns, expected {n_columns})")
             rows.append([float(p) for p in parts])
-    return np.array(rows, dtype=float).reshape(-1, N_COLUMNS)
+    return np.array(rows, dtype=float).reshape(-1, n_columns)
+
+
+def read_records(path: Path | str) -> np.ndarray:
+    """Read a shear run's fix ave/time file; returns an (n, 12) float array."""
+    return read_columns(path, N_COLUMNS)
+
+
+def dump_frames(path: Path | str) -> Iterator[tuple[int, np.ndarray]]:
+    """The snapshots of a LIGGGHTS/LAMMPS ``dump custom`` file: (step, (n, columns)
+    float array of the ITEM: ATOMS lines), in file order."""
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if not lines[i].startswith("ITEM: TIMESTEP"):
+            i += 1
+            continue
+        step = int(lines[i + 1])
+        j = i + 2
+        while not lines[j].startswith("ITEM: NUMBER OF ATOMS"):
+            j += 1
+        n = int(lines[j + 1])
+        while not lines[j].startswith("ITEM: ATOMS"):
+            j += 1
+        rows = [ln.split() for ln in lines[j + 1:j + 1 + n]]
+        width = len(rows[0]) if rows else 0
+        yield step, np.array(rows, dtype=float).reshape(n, width)
+        i = j + 1 + n
 
 
 @dataclass

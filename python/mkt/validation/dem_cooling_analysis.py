@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from ..dem.samples import dump_frames, read_columns
 from .dem_cooling_setup import CoolingPoint, CoolingSettings, contact
 
 # onset thresholds (see onset()): the fraction of the kinetic energy carried by the
@@ -32,28 +33,12 @@ START_GROWTH = 1.2
 # ------------------------------------------------------------------------ reading output
 def read_samples(path: Path) -> np.ndarray:
     """fix ave/time file: columns step, Σvx², Σvy², Σvz², Σvx, Σvy, Σvz, Σ|ω|², Pc_xx,yy,zz."""
-    rows = [ln.split() for ln in open(path) if ln.strip() and not ln.lstrip().startswith("#")]
-    a = np.array(rows, dtype=float).reshape(-1, 11)
-    return a
+    return read_columns(path, 11)
 
 
 def read_dump(path: Path) -> list[tuple[int, np.ndarray]]:
     """Frames of a ``dump custom id x y z vx vy vz`` file: (step, (n, 6) array)."""
-    frames = []
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            j = i + 9  # after "ITEM: ATOMS ..."
-            data = np.array([ln.split() for ln in lines[j:j + n]], dtype=float)
-            frames.append((step, data[:, 1:7]))
-            i = j + n
-        else:
-            i += 1
-    return frames
+    return [(step, a[:, 1:7]) for step, a in dump_frames(path)]
 
 
 def temperatures(rec: np.ndarray, n: int, d: float) -> tuple[np.ndarray, np.ndarray]:
