@@ -291,16 +291,25 @@ def run_split_check(work: Path, end_time: float = 0.002, write_interval: float =
     written times up to SPLIT_TOLERANCE["steps"] steps)."""
     from .run import TUTORIALS, _set_entry, run_case
 
+    from foamlib import FoamFile
+
     work = Path(work).resolve()
     work.mkdir(parents=True, exist_ok=True)
+    # compare like with like: the references take the split bed's onset of enduring
+    # contact friction (each phase's model sees its own alpha, docs/cpp.md)
+    key = ("RAS", "ChialvoSundaresanCoeffs", "alphaMinFriction")
+    onset = FoamFile(TUTORIALS / "multiphaseFluidisedBed" / "constant"
+                     / f"turbulenceProperties.{SPLIT_PHASES[0]}")[key]
     run_case("reactingFluidisedBed", work / "reacting", end_time=end_time,
-             write_interval=write_interval, progress=progress)
+             write_interval=write_interval, progress=progress,
+             edits={"constant/turbulenceProperties.particles": {key: onset}})
     run_case("multiphaseFluidisedBed", work / "split", end_time=end_time,
              write_interval=write_interval, progress=progress)
     one = work / "one"
     if one.exists():
         shutil.rmtree(one)
     one_phase_multiphase_case(TUTORIALS / "reactingFluidisedBed", one)
+    _set_entry(one / "constant" / "turbulenceProperties.particles", key, onset)
     control = one / "system" / "controlDict"
     _set_entry(control, "endTime", end_time)
     _set_entry(control, "writeInterval", write_interval)
@@ -310,7 +319,6 @@ def run_split_check(work: Path, end_time: float = 0.002, write_interval: float =
                            progress=progress)
     vs_one = split_invariance(one, work / "split")
     vs_reacting = split_invariance(work / "reacting", work / "split")
-    from foamlib import FoamFile
 
     dt = float(FoamFile(control)["deltaT"])
     tol = SPLIT_TOLERANCE
