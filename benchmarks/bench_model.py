@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Throughput of the NumPy reference model (issue 2, Performance).
+"""Throughput of the NumPy reference model.
 
 Reports state points per second of ``mkt.model.steady_shear`` and
 ``mkt.model.source_terms`` on N random points (default 10^6, one core), and the

@@ -274,7 +274,7 @@ def add_subparser(subparsers) -> None:
     q = sub.add_parser("compare", help="finished DEM points beside the kinetic theory",
                        description="Table of the finished points of campaigns beside the "
                                    "predictions of mkt.model (default: Garzo-Dufty with the "
-                                   "Carnahan-Starling g0, with the issue's 10 %%/5 %% check for "
+                                   "Carnahan-Starling g0, with the 10 %%/5 %% acceptance check for "
                                    "frictionless e = 0.9, phi <= 0.45).")
     q.add_argument("campaign", nargs="+", help="campaign file(s) or name(s)")
     q.add_argument("--model", choices=("GD", "modified"), default="GD")

@@ -1,6 +1,6 @@
 """DEM results beside the kinetic-theory predictions of mkt.model (tables, no fitting).
 
-The acceptance check of the DEM machinery (issue 5): frictionless e = 0.9 for
+The acceptance check of the DEM machinery: frictionless e = 0.9 for
 phi <= 0.45 must agree with Garzo-Dufty + Carnahan-Starling g0 within 10 % in T*
 and p* and 5 % in tau/p.
 """
