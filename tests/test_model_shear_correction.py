@@ -37,6 +37,43 @@ def test_steady_shear_is_table_I(e, mu):
     np.testing.assert_allclose(b.Gamma, b.Jvis, rtol=1e-12)
 
 
+@pytest.mark.parametrize("mu", NODES)
+def test_steady_shear_function_with_shear_ratio_is_table_I(mu):
+    """``steady_shear(..., shearCorrection="shearRatio")`` equals Table I to 1e-12 over
+    φ < φc − 0.02, e 0.6–0.99 (regularised or not: the weight is checked at the state)."""
+    phi = np.linspace(0.01, DEFAULT.phic(mu) - 0.02, 60)[:, None]
+    e = np.array([0.6, 0.7, 0.8, 0.9, 0.99])[None, :]
+    for reg in (False, True):
+        a = model.steady_shear(phi, e, mu, gamma_dot=7.0, d=1e-3, rho_s=2500.0,
+                               regularised=reg, shearCorrection="none")
+        b = model.steady_shear(phi, e, mu, gamma_dot=7.0, d=1e-3, rho_s=2500.0,
+                               regularised=reg, shearCorrection="shearRatio")
+        for name, va in a.as_dict().items():
+            np.testing.assert_allclose(getattr(b, name), va, rtol=1e-12, atol=0,
+                                       err_msg=name)
+    with pytest.raises(ValueError, match="shearCorrection = 'TableI' must be one of"):
+        model.steady_shear(0.3, 0.9, 0.5, shearCorrection="TableI")
+
+
+@pytest.mark.parametrize("shearCorrection", model.SHEAR_CORRECTIONS)
+@pytest.mark.parametrize("mu", [0.0, 0.1, 0.5, 1.0])
+def test_steady_state_of_the_source_terms_is_unique(mu, shearCorrection):
+    """The fixed point Jvis = Γ of the dynamic source terms at given φ, γ̇ is unique over
+    T/T_ss in [1e-2, 1e2] and is Table I's steady state T_ss = M(γ̇d)², with or without
+    the option (so the option adds no second, unsheared-looking steady state)."""
+    gd, d = 100.0, 1e-3
+    x = np.logspace(-2, 2, 2000) * 1.000731          # never exactly T_ss
+    for e in (0.6, 0.8, 0.9, 0.99):
+        for phi in np.linspace(0.01, DEFAULT.phic(mu) - 0.02, 25):
+            Tss = model.steady_shear(phi, e, mu, gamma_dot=gd, d=d).T
+            st = model.source_terms(phi, Tss * x, gd, e, mu, d, 2500.0,
+                                    shearCorrection=shearCorrection)
+            f = st.Jvis - st.Gamma
+            cross = np.nonzero(np.sign(f[1:]) != np.sign(f[:-1]))[0]
+            assert len(cross) == 1, (e, phi, len(cross))
+            assert x[cross[0]] < 1.0 < x[cross[0] + 1], (e, phi)   # the root is T_ss
+
+
 def _gd_torquato_dissipation(phi, T, e, mu, d, rho_s):
     """Γ of Garzó–Dufty with eeff and Torquato's g0 (φf = 0.49, φc(μ)), written out."""
     phic = DEFAULT.phic(mu)

@@ -44,7 +44,7 @@ __all__ = [
     "f", "eeff", "K_prime", "psi", "M", "M_dense", "beta", "I", "I_prime", "chi", "B",
     "eta", "delta_tau", "delta_Gamma", "kappa_star", "kappa", "lambda_bulk",
     "SteadyShear", "steady_shear", "SourceTerms", "source_terms",
-    "SHEAR_CORRECTIONS", "shear_ratio_weight",
+    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT", "shear_ratio_weight",
 ]
 
 
@@ -480,6 +480,18 @@ def delta_Gamma(phi: ArrayLike, H: ArrayLike, B: ArrayLike, Kprime_M: ArrayLike)
 SHEAR_CORRECTIONS = ("none", "shearRatio")
 """Values of ``shearCorrection``: Table I as printed, or weighted by the shear ratio."""
 
+ShearCorrection = Literal["none", "shearRatio"]
+
+SHEAR_CORRECTION_DEFAULT: ShearCorrection = "none"
+"""The default of ``shearCorrection`` in :func:`source_terms` and :func:`steady_shear`
+(the C++ default is the same word, ChialvoSundaresanCoeffs; docs/model.md)."""
+
+
+def _check_shear_correction(shearCorrection: str) -> None:
+    if shearCorrection not in SHEAR_CORRECTIONS:
+        raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
+                         f"{', '.join(SHEAR_CORRECTIONS)}")
+
 PHIF_TORQUATO = 0.49
 """φf of Torquato's g0, Eq. (12): the unsheared (isotropic) limit of g0 under shearRatio."""
 
@@ -505,6 +517,11 @@ def _shear_ratio_weight(p: Array, T: Array, gdd: Array, e: Array, ef: Array,
     """
     Ms = _M(J(p, e, g), _K(p, g, ef),
             _dense(p, phic, params.alpha1, params.deltaPhiReg, True))[0]
+    return _weight_at(gdd, T, Ms)
+
+
+def _weight_at(gdd: Array, T: Array, Ms: Array) -> tuple[Array, Array]:
+    """w(r) with r = γ̇d/√(T/M) for a given M, and the steady-shear γ̇d = √(T/M)."""
     with np.errstate(divide="ignore", invalid="ignore"):
         gdd_ss = np.sqrt(T / Ms)               # 0 where M = ∞
         q = np.where(gdd >= gdd_ss, 1.0, (gdd / gdd_ss) ** 2)
@@ -598,7 +615,8 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
                  d: ArrayLike = 1.0, rho_s: ArrayLike = 1.0, *,
                  model: Model = "modified", radial: Radial | None = None,
                  regularised: bool = False, phic_Torquato: float = 0.636,
-                 phif: float = 0.49) -> SteadyShear:
+                 phif: float = 0.49,
+                 shearCorrection: ShearCorrection = SHEAR_CORRECTION_DEFAULT) -> SteadyShear:
     """Steady homogeneous simple-shear predictions.
 
     ``model="modified"`` (Chialvo & Sundaresan): T = M(γ̇d)², Eq. (29); p = ρs H T,
@@ -612,7 +630,14 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
 
     The exact equations need 0 < φ < φc; ``regularised=True`` evaluates the
     regularised closures (what the CFD model's steady state is) for any φ in (0, 1].
+
+    ``shearCorrection`` (modified model only; beyond the paper, docs/model.md): the
+    steady state has the shear ratio r = γ̇d/√(T/M) = 1, where ``"shearRatio"`` is
+    Table I exactly; the weight w(r) is evaluated at the steady state and required to be
+    exactly 1, so both values return the same state (the fixed point Jvis = Γ of
+    :func:`source_terms` with either value is unique: tests/test_model_shear_correction.py).
     """
+    _check_shear_correction(shearCorrection)
     if model not in ("modified", "GD"):
         raise ValueError(f"model = {model!r} must be 'modified' or 'GD'")
     if radial is None:
@@ -701,6 +726,11 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
     dGam = delta_Gamma(p, Hv, Bv, KpM)
     etav = eta(Ip, ch, Bv, etas)
     T = Ms * g2
+    if shearCorrection == "shearRatio":
+        w = _weight_at(gd * dd, T, Ms)[0]
+        if not np.all(w == 1.0):
+            raise AssertionError("shearCorrection shearRatio: the steady-shear state must "
+                                 f"have w = 1, got min w = {np.min(w)!r}")
     pr = rs * Hv * T
     p_star = Hv * Ms
     return SteadyShear(
@@ -764,7 +794,7 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
                  mu: ArrayLike, d: ArrayLike, rho_s: ArrayLike,
                  params: Parameters = DEFAULT, *,
                  conductivityCorrection: Literal["none", "deltaTau"] = "none",
-                 shearCorrection: Literal["none", "shearRatio"] = "none") -> SourceTerms:
+                 shearCorrection: ShearCorrection = SHEAR_CORRECTION_DEFAULT) -> SourceTerms:
     """Per-cell quantities of the dynamic model, Table I, regularised (docs/model.md).
 
     Inputs: φ in [0, 1], T ≥ 0 (m²/s²), γ̇ ≥ 0 (1/s), e in (0, 1], μ ≥ 0, d > 0 (m),
@@ -785,9 +815,7 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     if conductivityCorrection not in ("none", "deltaTau"):
         raise ValueError(f"conductivityCorrection = {conductivityCorrection!r} must be "
                          f"'none' or 'deltaTau'")
-    if shearCorrection not in SHEAR_CORRECTIONS:
-        raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
-                         f"{', '.join(SHEAR_CORRECTIONS)}")
+    _check_shear_correction(shearCorrection)
     ee = _check_e(e)
     m = params.check_mu(mu)
     _check_e_mu(ee, m)
