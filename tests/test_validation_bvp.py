@@ -182,11 +182,13 @@ def test_couette_records_read_dem(tmp_path):
            "profiles": prof}
     (tmp_path / "a.json").write_text(json.dumps(res))
     (tmp_path / "campaign_x.json").write_text(json.dumps({"name": "x"}))   # not a result
-    recs = couette.records(couette.load_dem(tmp_path), models=("paper",))
+    recs = couette.records(couette.load_dem(tmp_path), models=("paper", "shearRatio"))
     by = {(r.model, r.quantity): r for r in recs}
-    for q in ("T_core", "p_core", "tau_core", "tau_over_p_core", "phi_core", "gamma_dot_core"):
-        assert abs(by[("paper", q)].rel_error) < 1e-6, q
-    assert abs(by[("paper-local", "T_core")].rel_error) < 1e-6
+    for v in ("paper", "shearRatio"):     # shearRatio: the homogeneous state has r = 1
+        for q in ("T_core", "p_core", "tau_core", "tau_over_p_core", "phi_core", "gamma_dot_core"):
+            assert abs(by[(v, q)].rel_error) < 1e-6, (v, q)
+        assert abs(by[(f"{v}-local", "T_core")].rel_error) < 1e-6
+    assert {"shearRatio", "refit-shearRatio"} <= set(couette.MODELS)
     prof["T"]["mean"] = [1.1 * T] * len(z)
     (tmp_path / "a.json").write_text(json.dumps(res))
     recs = couette.records(couette.load_dem(tmp_path), models=("paper",))
@@ -213,10 +215,13 @@ def test_chute_records_read_dem(tmp_path):
                        "froude": loc.mean_u / math.sqrt(math.cos(math.radians(th)) * h)},
            "profiles": prof}
     (tmp_path / "c.json").write_text(json.dumps(res))
-    recs = chute.records(chute.load_dem(tmp_path), models=("paper", "stock"))
+    recs = chute.records(chute.load_dem(tmp_path), models=("paper", "stock", "shearRatio"))
     by = {(r.model, r.quantity): r for r in recs}
-    for q in ("u_mean", "froude", "phi_core"):
-        assert abs(by[("paper", q)].rel_error) < 1e-6, q
+    for v in ("paper", "shearRatio"):
+        for q in ("u_mean", "froude", "phi_core"):
+            assert abs(by[(v, q)].rel_error) < 1e-6, (v, q)
+    assert by[("shearRatio", "flows")].prediction == 1.0
+    assert {"shearRatio", "refit-shearRatio"} <= set(chute.MODELS)
     assert abs(by[("paper", "T_core")].rel_error) < 5e-3     # bin centres vs the core mean
     assert by[("paper", "flows")].prediction == 1.0 and by[("stock", "flows")].prediction == 0.0
 
@@ -237,3 +242,125 @@ def test_couette_body_force(paper):
     assert np.ptp(plain.tau) / plain.tau.mean() < 1e-10
     with pytest.raises(ValueError, match="acceleration = nan"):
         bvp.couette(paper, H, U, 0.3, acceleration=float("nan"))
+
+
+# ---------------------------------------------------------------- shearCorrection shearRatio
+@pytest.fixture(scope="module")
+def shear_ratio():
+    return bvp.material("shearRatio", E, MU)
+
+
+@pytest.fixture(scope="module")
+def sr_hot_wall(paper, shear_ratio):
+    """Walls hotter than the homogeneous state (Theta_w = 2 Theta_hom): conduction heats
+    the gap, T > M (gd d)^2, so r < 1 and the option acts."""
+    hom = bvp.couette_homogeneous(paper, H, U, 0.3)
+    Tw = 2.0 * float(hom.Theta[0])
+    return (bvp.couette(shear_ratio, H, U, 0.3, Theta_wall=Tw, tol=1e-7),
+            bvp.couette(paper, H, U, 0.3, Theta_wall=Tw, tol=1e-7))
+
+
+def test_shear_ratio_homogeneous_is_table_I(paper, shear_ratio):
+    """Homogeneous Couette without conduction: r = 1, so the option is Table I to round-off
+    (closed form and BVP), and the shearRatio closures balance Jvis = Gamma there."""
+    for phi in (0.1, 0.3, 0.5):
+        a = bvp.couette_homogeneous(paper, H, U, phi)
+        b = bvp.couette_homogeneous(shear_ratio, H, U, phi)
+        assert float(bvp.shear_ratio(shear_ratio, phi, b.Theta[0], b.gamma_dot[0])) == \
+            pytest.approx(1.0, abs=1e-14)
+        for q in ("Theta", "p", "tau", "Jvis", "Gamma", "kappa"):
+            assert np.allclose(getattr(b, q), getattr(a, q), rtol=1e-13, atol=0), (phi, q)
+        assert abs(b.Gamma[0] - b.Jvis[0]) < 1e-13 * b.Gamma[0]
+    a = bvp.couette(paper, H, U, 0.4, tol=1e-8)
+    b = bvp.couette(shear_ratio, H, U, 0.4, tol=1e-8)
+    for q in ("u", "Theta", "phi", "p", "tau"):
+        assert np.allclose(np.interp(a.z, b.z, getattr(b, q)), getattr(a, q), rtol=1e-9,
+                           atol=1e-12 * U), q
+
+
+def test_shear_ratio_chute_local_is_table_I(paper, shear_ratio):
+    """The local steady-shear rheology (phi_theta, theta_stop, Bagnold layer) is Table I
+    exactly with the option: every layer has r = 1 (computed, not assumed)."""
+    assert bvp.theta_stop(shear_ratio) == pytest.approx(bvp.theta_stop(paper), abs=1e-12)
+    for th in (22.0, 25.0, 30.0):
+        assert bvp.phi_theta(shear_ratio, th) == pytest.approx(bvp.phi_theta(paper, th), abs=1e-13)
+        a, b = bvp.chute_local(paper, 0.02, th), bvp.chute_local(shear_ratio, 0.02, th)
+        r = bvp.shear_ratio(shear_ratio, b.phi[:-1], b.Theta[:-1], b.gamma_dot[:-1])
+        assert np.allclose(r, 1.0, rtol=0, atol=1e-13)
+        for q in ("u", "Theta", "p", "tau", "Gamma", "Jvis"):
+            assert np.allclose(getattr(b, q), getattr(a, q), rtol=1e-12,
+                               atol=1e-14 * np.abs(getattr(a, q)).max()), (th, q)
+
+
+def test_shear_ratio_inversion(shear_ratio, paper):
+    """(phi, gamma_dot) from (p, tau) with the option, at states with r < 1 and r > 1;
+    phi_from_p needs gamma_dot there; eta_min (Table I's eta(I')) is refused."""
+    phi = np.array([0.15, 0.3, 0.45, 0.55, 0.3])
+    T = np.array([4e-3, 8e-3, 8e-3, 2e-3, 1e-3])
+    gd = np.array([60.0, 60.0, 30.0, 50.0, 200.0])
+    r = bvp.shear_ratio(shear_ratio, phi, T, gd)
+    assert np.any(r < 0.7) and np.any(r > 1.0)
+    st = model.source_terms(phi, T, gd, E, MU, shear_ratio.d, shear_ratio.rho_s,
+                            shearCorrection="shearRatio")
+    ph, g = bvp.phi_gamma_dot_from_p_tau(shear_ratio, st.p, T, st.tau)
+    assert np.allclose(ph, phi, rtol=1e-11) and np.allclose(g, gd, rtol=1e-10)
+    assert np.allclose(bvp.phi_from_p(shear_ratio, st.p, T, gd), phi, rtol=1e-12)
+    assert np.allclose(bvp.gamma_dot_from_tau(shear_ratio, phi, T, st.tau), gd, rtol=1e-10)
+    # negative control: Table I's inversion of the same (p, tau) misses where r < 1
+    ph0 = bvp.phi_from_p(paper, st.p, T)
+    assert np.max(np.abs(ph0 - phi)[r < 1]) > 1e-3 and np.allclose(ph0[r > 1], phi[r > 1])
+    with pytest.raises(ValueError, match="gamma_dot = None"):
+        bvp.phi_from_p(shear_ratio, st.p, T)
+    with pytest.raises(ValueError, match="eta_min: variant = 'shearRatio'"):
+        bvp.eta_min(shear_ratio, phi)
+
+
+def test_shear_ratio_cold_walls_are_table_I(paper, shear_ratio):
+    """Colder walls: conduction cools the gap below the local steady-shear T, r > 1
+    everywhere, so the option is Table I (to the BVP tolerance)."""
+    hom = bvp.couette_homogeneous(paper, H, U, 0.3)
+    Tw = 0.5 * float(hom.Theta[0])
+    a = bvp.couette(paper, H, U, 0.3, Theta_wall=Tw, tol=1e-7)
+    b = bvp.couette(shear_ratio, H, U, 0.3, Theta_wall=Tw, tol=1e-7)
+    assert np.min(bvp.shear_ratio(shear_ratio, b.phi, b.Theta, b.gamma_dot)) > 1.0
+    for q in ("Theta", "phi", "u"):
+        assert np.allclose(np.interp(a.z, b.z, getattr(b, q)), getattr(a, q), rtol=1e-6,
+                           atol=1e-9 * U), q
+
+
+def test_shear_ratio_hot_walls_balances(sr_hot_wall, shear_ratio, paper):
+    """Hot walls with the option (r < 1 across the gap): p and tau uniform (momentum), the
+    inventory kept, the integrated Theta balance (production = dissipation + wall flux) to
+    the BVP tolerance, the closures re-evaluated independently; and it differs from Table I
+    (negative control: the option acts)."""
+    b, a = sr_hot_wall
+    r = bvp.shear_ratio(shear_ratio, b.phi, b.Theta, b.gamma_dot)
+    assert 0.85 < r.min() and r.max() < 0.99
+    assert np.ptp(b.p) / b.p.mean() < 1e-10 and np.ptp(b.tau) / b.tau.mean() < 1e-10
+    assert b.bulk_phi == pytest.approx(0.3, rel=1e-5)
+    lc = bvp.local(shear_ratio, b.phi, b.Theta, b.gamma_dot)
+    assert np.allclose(lc.p, b.p, rtol=1e-12) and np.allclose(lc.tau, b.tau, rtol=1e-12)
+    prod, diss = np.trapezoid(b.Jvis, b.z), np.trapezoid(b.Gamma, b.z)
+    wall_in = b.q[-1] - b.q[0]          # heat conducted in through both walls (q = κ dΘ/dz)
+    assert prod + wall_in == pytest.approx(diss, rel=2e-4)
+    assert wall_in > 0.05 * diss         # the walls heat the gap
+    # with Table I's closures the same fields are not a solution: p would not be uniform
+    lp = bvp.local(paper, b.phi, b.Theta, b.gamma_dot)
+    assert np.ptp(lp.p) / lp.p.mean() > 1e-3
+    assert abs(b.core(b.Theta) / a.core(a.Theta) - 1) > 3e-3
+
+
+def test_shear_ratio_chute_hot_base(shear_ratio, paper):
+    """The chute BVP with a hot base and the option: tau/p = tan(theta), hydrostatic p, the
+    Theta balance -q(0) = int(Gamma - Jvis) with q(h) = 0; r < 1 near the base."""
+    th, h, ptop = 25.0, 0.02, 50.0
+    loc = bvp.chute_local(paper, h, th, p_top=ptop)
+    pr = bvp.chute(shear_ratio, h, th, p_top=ptop, Theta_base=2 * float(loc.Theta[0]), tol=1e-7)
+    assert np.allclose(pr.tau / pr.p, math.tan(math.radians(th)), rtol=1e-10)
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (pr.phi[1:] + pr.phi[:-1]) * np.diff(pr.z))])
+    p_w = ptop + shear_ratio.rho_s * 9.81 * math.cos(math.radians(th)) * (cum[-1] - cum)
+    assert np.allclose(pr.p, p_w, rtol=2e-5)
+    net = np.trapezoid(pr.Gamma - pr.Jvis, pr.z)
+    assert -pr.q[0] == pytest.approx(net, rel=1e-3) and abs(pr.q[-1]) < 1e-9 * abs(pr.q[0])
+    r = bvp.shear_ratio(shear_ratio, pr.phi, pr.Theta, pr.gamma_dot)
+    assert r[0] < 0.9 and r[0] == r.min()

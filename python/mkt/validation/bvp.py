@@ -6,6 +6,14 @@ exactly what the C++ RAS model ``ChialvoSundaresan`` evaluates per cell) or, for
 Gidaspow viscosity and conductivity, Lun pressure, Carnahan–Starling g0, the
 Gidaspow/Lun dissipation): nothing of the paper is re-typed here.
 
+Variants: ``paper`` (Table I, :data:`mkt.params.DEFAULT`), ``refit`` (the DEM refit),
+``stock``, and ``shearRatio`` / ``refit-shearRatio`` (the same constants with
+``shearCorrection="shearRatio"``, the option beyond the paper of docs/model.md,
+"Unsheared states"). With that option g0 — so H and p — and χ depend on the shear
+ratio r = γ̇d/√(T/M): the pressure inverts for φ only together with the shear stress
+for γ̇ (:func:`phi_gamma_dot_from_p_tau`). Where r ≥ 1 (every layer of the zero-flux
+problems is in steady shear, r = 1) it is Table I exactly.
+
 Equations (z across the gap or the depth, steady, fully developed, no gas):
 
 * momentum along the flow: dτ/dz = 0 (Couette), dτ/dz = −ρs φ g sinθ (chute);
@@ -42,7 +50,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
@@ -55,14 +63,14 @@ from .. import params as params_mod
 from ..params import DEFAULT, Parameters
 
 Array = NDArray[np.float64]
-Variant = Literal["paper", "refit", "stock"]
-VARIANTS: tuple[str, ...] = ("paper", "refit", "stock")
+Variant = Literal["paper", "refit", "stock", "shearRatio", "refit-shearRatio"]
+VARIANTS: tuple[str, ...] = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
 
 REPO = Path(__file__).resolve().parents[3]
 REFIT_PATH = REPO / "dem_calibration" / "fit" / "params.json"
 
 __all__ = ["Material", "material", "Local", "local", "phi_from_p", "gamma_dot_from_tau",
-           "eta_min", "Profile", "couette", "couette_homogeneous", "chute", "chute_local",
+           "phi_gamma_dot_from_p_tau", "eta_min", "shear_ratio", "Profile", "couette", "couette_homogeneous", "chute", "chute_local",
            "phi_theta", "theta_stop", "NoSolution", "VARIANTS"]
 
 
@@ -85,6 +93,18 @@ class Material:
     rho_s: float = 2500.0
     params: Parameters = DEFAULT
     conductivityCorrection: str = "none"
+    shearCorrection: str = "none"
+
+    @property
+    def sheared(self) -> bool:
+        """True for the ``shearCorrection shearRatio`` variants (closures depend on r)."""
+        return self.shearCorrection != "none"
+
+    @property
+    def table_I(self) -> "Material":
+        """The same particles and constants with ``shearCorrection none`` (Table I)."""
+        return replace(self, variant=self.variant.replace("-shearRatio", "").replace(
+            "shearRatio", "paper"), shearCorrection="none")
 
     @property
     def phic(self) -> float:
@@ -97,12 +117,13 @@ class Material:
 def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 2500.0, *,
              params_path: str | Path | None = None,
              conductivityCorrection: str = "none") -> Material:
-    """A :class:`Material` for ``variant`` in ('paper', 'refit', 'stock').
+    """A :class:`Material` for ``variant`` in :data:`VARIANTS`.
 
     'paper' uses :data:`mkt.params.DEFAULT`, 'refit' the DEM refit
     ``dem_calibration/fit/params.json`` (or ``params_path``), 'stock' OpenFOAM's stock
     kineticTheory closures (μ only labels the particles there: the stock model has no
-    friction in its kinetic part).
+    friction in its kinetic part); 'shearRatio' and 'refit-shearRatio' are 'paper' and
+    'refit' with ``shearCorrection="shearRatio"`` (docs/model.md, "Unsheared states").
     """
     if variant not in VARIANTS:
         raise ValueError(f"variant = {variant!r} must be one of {VARIANTS}")
@@ -119,12 +140,13 @@ def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 
         raise ValueError(f"conductivityCorrection = {conductivityCorrection!r} must be "
                          f"'none' or 'deltaTau'")
     p = DEFAULT
-    if variant == "refit":
+    if variant.startswith("refit"):
         p = params_mod.load(params_path or REFIT_PATH)
     if variant != "stock":
         p.check_mu(mu)
+    sc = "shearRatio" if variant.endswith("shearRatio") else "none"
     return Material(variant, float(e), float(mu), float(d), float(rho_s), p,
-                    conductivityCorrection)
+                    conductivityCorrection, sc)
 
 
 @dataclass(frozen=True)
@@ -148,10 +170,30 @@ def _stock_parts(mat: Material, phi: Array, T: Array) -> tuple[Array, Array, Arr
     return H, nu, kap, gam
 
 
+def _source_terms(mat: Material, phi: ArrayLike, T: ArrayLike,
+                  gamma_dot: ArrayLike) -> model.SourceTerms:
+    """:func:`mkt.model.source_terms` with the material's constants and keywords: the one
+    place the modified model's closures are evaluated (``shearCorrection`` included)."""
+    return model.source_terms(phi, T, gamma_dot, mat.e, mat.mu, mat.d, mat.rho_s, mat.params,
+                              conductivityCorrection=mat.conductivityCorrection,
+                              shearCorrection=mat.shearCorrection)
+
+
+def shear_ratio(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike) -> Array:
+    """r = γ̇d/√(T/M) (docs/model.md, "Unsheared states"; M of Eq. 30 with the g0 of
+    Eq. 31, i.e. Table I's): 1 in steady simple shear; the option acts where r < 1."""
+    if mat.variant == "stock":
+        raise ValueError("shear_ratio: variant = 'stock' has no M (Table I only)")
+    st = model.source_terms(phi, T, gamma_dot, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.asarray(gamma_dot, dtype=float) * mat.d * np.sqrt(st.M / np.asarray(T, dtype=float))
+
+
 def local(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike) -> Local:
     """The closures of ``mat`` at (φ, Θ, γ̇).
 
-    Modified model: :func:`mkt.model.source_terms` (Table I, regularised): p (Eq. 1),
+    Modified model: :func:`mkt.model.source_terms` (Table I, regularised, with the
+    material's ``shearCorrection``): p (Eq. 1),
     τ = τs + τinertial (Eqs. 44–46), Jvis (Eq. 47), Γ (Eq. 50), κ (GD, times δλ).
     Stock: p = ρs φ[1 + 2(1+e)φ g0]Θ (Lun), τ = ρs ν γ̇ (Gidaspow), Jvis = τγ̇,
     Γ = (ρs/d) K Θ^{3/2}, κ (Gidaspow), g0 Carnahan–Starling.
@@ -163,35 +205,48 @@ def local(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike) -> 
         H, nu, kap, gam = _stock_parts(mat, phi, T)
         tau = mat.rho_s * nu * gd
         return Local(mat.rho_s * H * T, tau, tau * gd, gam * T, kap)
-    st = model.source_terms(phi, T, gd, mat.e, mat.mu, mat.d, mat.rho_s, mat.params,
-                            conductivityCorrection=mat.conductivityCorrection)
+    st = _source_terms(mat, phi, T, gd)
     return Local(st.p, st.tau, st.Jvis, st.Gamma, st.kappa)
 
 
-def _H(mat: Material, phi: Array) -> Array:
-    """p/(ρs Θ) as a function of φ (the regularised H of the model, or Lun's)."""
+def _H(mat: Material, phi: Array, T: Array | None = None,
+       gamma_dot: Array | None = None) -> Array:
+    """p/(ρs Θ) as a function of φ (the regularised H of the model, or Lun's); with
+    ``shearCorrection shearRatio`` it depends on (Θ, γ̇) too (g0 through r)."""
     if mat.variant == "stock":
         return stock.pressure_Lun(phi, stock.g0_CarnahanStarling(phi), 1.0, mat.e)
+    if mat.sheared:
+        return _source_terms(mat, phi, T, gamma_dot).H
     pe = np.maximum(phi, mat.params.phiMin)      # the floor of source_terms
     return model.H(pe, mat.e, model.g0(pe, mat.mu, mat.params, regularised=True))
 
 
-def phi_from_p(mat: Material, p: ArrayLike, T: ArrayLike) -> Array:
+def phi_from_p(mat: Material, p: ArrayLike, T: ArrayLike,
+               gamma_dot: ArrayLike | None = None) -> Array:
     """Solids fraction with ρs H(φ) Θ = p (H increasing in φ), by bisection.
 
     The modified model's regularised H is defined on [0, 1]; stock (CS g0) on [0, 1).
-    Raises :class:`NoSolution` where p/(ρs Θ) is above H at the upper end.
+    With ``shearCorrection shearRatio`` H depends on γ̇ through r, so ``gamma_dot``
+    (1/s) is required there. Raises :class:`NoSolution` where p/(ρs Θ) is above H at
+    the upper end.
     """
     target = np.asarray(p, dtype=float) / (mat.rho_s * np.asarray(T, dtype=float))
     target = np.atleast_1d(target)
+    args: tuple = ()
+    if mat.sheared:
+        if gamma_dot is None:
+            raise ValueError(f"gamma_dot = None: variant {mat.variant!r} (shearCorrection "
+                             f"shearRatio) needs the shear rate to invert the pressure")
+        T = np.broadcast_to(np.asarray(T, dtype=float), target.shape)
+        args = (T, np.broadcast_to(np.asarray(gamma_dot, dtype=float), target.shape))
     lo = np.full(target.shape, mat.params.phiMin if mat.variant != "stock" else 1e-12)
     hi = np.full(target.shape, 1.0 if mat.variant != "stock" else 1.0 - 1e-9)
-    if np.any(target > _H(mat, hi)):
+    if np.any(target > _H(mat, hi, *args)):
         raise NoSolution(f"p/(rho_s Theta) = {float(np.max(target))!r} is above H(phi = "
                          f"{hi[0]}): no solids fraction carries that pressure")
     for _ in range(60):
         mid = 0.5 * (lo + hi)
-        up = _H(mat, mid) > target
+        up = _H(mat, mid, *args) > target
         hi = np.where(up, mid, hi)
         lo = np.where(up, lo, mid)
     return 0.5 * (lo + hi)
@@ -206,8 +261,13 @@ def eta_min(mat: Material, phi: ArrayLike) -> tuple[Array, Array]:
     """Minimum over I′ of the modified model's stress ratio η(I′) at fixed φ, and its I′.
 
     η(I′) = ηs χs + B I′ (Eqs. 40–43) with β(φ) of Eq. (38); below this ratio the
-    dynamic model has no shearing state at that φ.
+    dynamic model has no shearing state at that φ. Table I only: with
+    ``shearCorrection shearRatio`` η depends on Θ and γ̇ through r, not on I′ alone
+    (:func:`gamma_dot_from_tau` handles that variant without it).
     """
+    if mat.sheared:
+        raise ValueError(f"eta_min: variant = {mat.variant!r} (shearCorrection shearRatio) "
+                         f"has no stress ratio eta(I') at fixed phi; valid: Table I variants")
     phi = np.atleast_1d(np.asarray(phi, dtype=float))
     st = model.source_terms(phi, 1.0, 0.0, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
     grid = np.logspace(-6, 3, 91)
@@ -239,6 +299,8 @@ def gamma_dot_from_tau(mat: Material, phi: ArrayLike, T: ArrayLike, tau: ArrayLi
     if mat.variant == "stock":
         _, nu, _, _ = _stock_parts(mat, phi, T)
         return tau / (mat.rho_s * nu)
+    if mat.sheared:
+        return _gamma_dot_sheared(mat, phi, T, tau)
     st = model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
     r = tau / np.maximum(st.p, 1e-300)
     emin, Imin = eta_min(mat, phi)
@@ -255,6 +317,132 @@ def gamma_dot_from_tau(mat: Material, phi: ArrayLike, T: ArrayLike, tau: ArrayLi
         a = np.where(up, a, mid)
     Ip = np.exp(0.5 * (a + b))
     return Ip * st.phi_e * np.sqrt(st.H * T) / mat.d
+
+
+def _gamma_dot_sheared(mat: Material, phi: Array, T: Array, tau: Array) -> Array:
+    """γ̇ with τ(φ, Θ, γ̇) = τ for ``shearCorrection shearRatio``, by bisection in γ̇.
+
+    At fixed (φ, Θ) this τ increases with γ̇ from γ̇ = 0: for r < 1, χ is frozen at
+    I′ss (docs/model.md) while g0 and hence p, τs and τinertial grow with w(r); for
+    r ≥ 1 it is Table I at I′ ≥ I′ss, on the increasing branch of η(I′) (the steady
+    state I′ss lies above the minimum of η). So the root is unique; below τ(γ̇ = 0),
+    the yield stress of the unsheared state, there is none (:class:`NoSolution`).
+    """
+    def tau_of(gd):
+        return _source_terms(mat, phi, T, gd).tau
+
+    t0 = tau_of(np.zeros_like(phi))
+    if np.any(tau < t0):
+        k = int(np.argmax(t0 - tau))
+        raise NoSolution(f"tau = {float(tau[k])!r} at phi = {float(phi[k])!r} is below the "
+                         f"yield stress {float(t0[k])!r} of the unsheared state (shearRatio): "
+                         f"no shearing state")
+    gss = np.sqrt(T / model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s,
+                                         mat.params).M) / mat.d
+    hi = np.maximum(gss, 1e-300)
+    for _ in range(200):
+        low = tau_of(hi) < tau
+        if not np.any(low):
+            break
+        hi = np.where(low, 2.0 * hi, hi)
+    else:
+        raise NoSolution("shearRatio: no shear rate reaches the shear stress (bracket)")
+    lo = np.zeros_like(hi)
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        up = tau_of(mid) > tau
+        hi = np.where(up, mid, hi)
+        lo = np.where(up, lo, mid)
+        if np.all(hi - lo <= 1e-15 * hi):
+            break
+    return 0.5 * (lo + hi)
+
+
+def phi_gamma_dot_from_p_tau(mat: Material, p: ArrayLike, T: ArrayLike, tau: ArrayLike,
+                             *, tol: float = 1e-13, max_iter: int = 200
+                             ) -> tuple[Array, Array]:
+    """(φ, γ̇) with p(φ, Θ, γ̇) = p and τ(φ, Θ, γ̇) = τ.
+
+    Table I: φ from p alone (:func:`phi_from_p`), then γ̇ (:func:`gamma_dot_from_tau`).
+    ``shearCorrection shearRatio``: p depends on γ̇ (g0 through r), so the pair is
+    solved together: Newton on (ln p, ln τ) per node from Table I's (φ, γ̇) (which is the
+    answer where r ≥ 1), and for any node Newton does not settle the two monotone
+    inversions alternate (φ from p at fixed γ̇, γ̇ from τ at fixed φ) until φ changes by
+    < ``tol`` and γ̇ by < ``tol`` relative.
+    """
+    p, T, tau = (np.atleast_1d(x) for x in np.broadcast_arrays(
+        np.asarray(p, dtype=float), np.asarray(T, dtype=float), np.asarray(tau, dtype=float)))
+    if not mat.sheared:
+        phi = phi_from_p(mat, p, T)
+        return phi, gamma_dot_from_tau(mat, phi, T, tau)
+    base = mat.table_I
+    phi = phi_from_p(base, p, T)
+    try:
+        gd = gamma_dot_from_tau(base, phi, T, tau)
+    except NoSolution:
+        gd = _gamma_dot_sheared(mat, phi, T, tau)
+    phi, gd, ok = _newton_p_tau(mat, p, T, tau, phi, gd, tol)
+    if np.all(ok):
+        return phi, gd
+    # the nodes Newton did not settle: alternate the two monotone inversions
+    sub = ~ok
+    ph_s, gd_s = _alternate(mat, p[sub], T[sub], tau[sub], phi[sub], gd[sub], tol, max_iter)
+    phi, gd = phi.copy(), gd.copy()
+    phi[sub], gd[sub] = ph_s, gd_s
+    return phi, gd
+
+
+def _newton_p_tau(mat: Material, p: Array, T: Array, tau: Array, phi: Array, gd: Array,
+                  tol: float, iters: int = 30) -> tuple[Array, Array, Array]:
+    """Newton in (φ, ln γ̇) on (ln p, ln τ) per node, finite-difference Jacobian;
+    returns (φ, γ̇, converged) — converged means |Δφ| < tol and |Δ ln γ̇| < tol and
+    the residuals below 1e3 tol (the kink of χ at r = 1 can stall it: then the caller
+    falls back to bisection)."""
+    lp, lt = np.log(p), np.log(tau)
+    x, y = phi.copy(), np.log(np.maximum(gd, 1e-300))
+    ok = np.zeros(p.shape, dtype=bool)
+    top = 1.0 - 1e-9
+
+    def F(x, y):
+        st = _source_terms(mat, x, T, np.exp(y))
+        return np.log(st.p) - lp, np.log(st.tau) - lt
+
+    for _ in range(iters):
+        f1, f2 = F(x, y)
+        hx = 1e-7 * np.maximum(x, 1e-3)
+        a1, a2 = F(x + hx, y)
+        b1, b2 = F(x, y + 1e-7)
+        j11, j21 = (a1 - f1) / hx, (a2 - f2) / hx
+        j12, j22 = (b1 - f1) / 1e-7, (b2 - f2) / 1e-7
+        det = j11 * j22 - j12 * j21
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dx = -(j22 * f1 - j12 * f2) / det
+            dy = -(-j21 * f1 + j11 * f2) / det
+        bad = ~np.isfinite(dx) | ~np.isfinite(dy)
+        dx, dy = np.where(bad, 0.0, dx), np.where(bad, 0.0, dy)
+        dx = np.clip(dx, -0.5 * x, 0.5 * (top - x))      # stay inside (0, 1)
+        dy = np.clip(dy, -2.0, 2.0)
+        x, y = x + dx, y + dy
+        ok = (~bad) & (np.abs(dx) < tol) & (np.abs(dy) < tol) & \
+            (np.abs(f1) < 1e3 * tol) & (np.abs(f2) < 1e3 * tol)
+        if np.all(ok):
+            break
+    return x, np.exp(y), ok
+
+
+def _alternate(mat: Material, p: Array, T: Array, tau: Array, phi: Array, gd: Array,
+               tol: float, max_iter: int) -> tuple[Array, Array]:
+    """φ from p at fixed γ̇, then γ̇ from τ at fixed φ, repeated (both bisections)."""
+    for _ in range(max_iter):
+        phi_new = phi_from_p(mat, p, T, gd)
+        gd_new = _gamma_dot_sheared(mat, phi_new, T, tau)
+        done = (np.max(np.abs(phi_new - phi)) < tol and
+                np.max(np.abs(gd_new - gd) / np.maximum(np.abs(gd_new), 1e-300)) < tol)
+        phi, gd = phi_new, gd_new
+        if done:
+            return phi, gd
+    raise NoSolution(f"shearRatio: the (phi, gamma_dot) inversion did not converge in "
+                     f"{max_iter} iterations")
 
 
 # =============================================================================
@@ -330,6 +518,9 @@ def couette_homogeneous(mat: Material, h: float, U: float, phi_mean: float,
 
     γ̇ = 2U/h, φ = φ̄, Θ = M(γ̇d)² (Eq. 29, :func:`mkt.model.steady_shear`, regularised)
     or, stock, the root of ρs ν γ̇² = Γ: Θ = (ν/√Θ) γ̇² d√π/(12(1−e²)φ²g0).
+    ``shearRatio``: the same Θ (r = 1 there, so every closure is Table I's; the
+    profile's p, τ, Jvis, Γ are evaluated with the option, and Jvis = Γ to round-off
+    is checked in the tests, not assumed).
     """
     h, U = _positive("h", h), _positive("U", U)
     _check_phi_mean(mat, phi_mean)
@@ -391,10 +582,10 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
         content = phi_mean * h * (y[3] if balance == "p" else s)
         tau = par[-1] * tau0 - mat.rho_s * acceleration * content
         if balance == "p":
-            phi = phi_from_p(mat, par[0] * P0, T)
+            phi, gd = phi_gamma_dot_from_p_tau(mat, par[0] * P0, T, tau)
         else:
             phi = np.full_like(T, phi_mean)
-        gd = gamma_dot_from_tau(mat, phi, T, tau)
+            gd = gamma_dot_from_tau(mat, phi, T, tau)
         lc = local(mat, phi, T, gd)
         return T, phi, gd, lc
 
@@ -429,7 +620,21 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
         y0[1] = (1 - w) + w * Theta_wall / T0
     if acceleration != 0.0:
         par0[-1] = 1.0 + 0.5 * mat.rho_s * acceleration * phi_mean * h / tau0
-    sol = solve_bvp(rhs, bc, s, np.vstack(y0), p=np.array(par0), tol=tol,
+    y0 = np.vstack(y0)
+    if mat.sheared:
+        # continuation from Table I's solution (same scales: the homogeneous state is
+        # the same, r = 1 there)
+        ref = couette(mat.table_I, h, U, phi_mean, Theta_wall, balance=balance,
+                      acceleration=acceleration, n=n, tol=tol, max_nodes=max_nodes)
+        s = ref.z / h
+        y0 = [ref.u / U, ref.Theta / T0, ref.q / q0]
+        par0 = [ref.tau[0] / tau0]
+        if balance == "p":
+            y0.append(np.concatenate([[0.0], np.cumsum(0.5 * (ref.phi[1:] + ref.phi[:-1])
+                                                        * np.diff(ref.z))]) / (phi_mean * h))
+            par0 = [ref.p[0] / P0, ref.tau[0] / tau0]
+        y0 = np.vstack(y0)
+    sol = solve_bvp(rhs, bc, s, y0, p=np.array(par0), tol=tol,
                     max_nodes=max_nodes)
     if not sol.success:
         raise NoSolution(f"couette BVP did not converge: {sol.message}")
@@ -438,7 +643,8 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
     info = {"h": h, "U": U, "phi_mean": phi_mean, "Theta_wall": Theta_wall,
             "balance": balance, "acceleration": acceleration, "method": "solve_bvp", "tol": tol, "nodes": int(z.size),
             "max_rms_residual": float(np.max(sol.rms_residuals)),
-            "e": mat.e, "mu": mat.mu, "d": mat.d, "rho_s": mat.rho_s}
+            "e": mat.e, "mu": mat.mu, "d": mat.d, "rho_s": mat.rho_s,
+            "shearCorrection": mat.shearCorrection}
     return _finish("couette", mat, z, sol.y[0] * U, T, phi, gd, sol.y[2] * q0, info)
 
 
@@ -456,6 +662,11 @@ def _eta_ss(mat: Material, phi: Array) -> Array:
         return np.sqrt(nu1 * model.K(phi, mat.e, g) / mat.d) / H
     ss = model.steady_shear(phi, mat.e, mat.mu, mat.params, 1.0, mat.d, mat.rho_s,
                             regularised=True)
+    if mat.sheared:
+        # Table I's steady state evaluated with the option (r = 1: the same, checked
+        # in the tests)
+        st = _source_terms(mat, phi, ss.T, 1.0)
+        return st.tau / st.p
     return ss.eta
 
 
@@ -523,13 +734,15 @@ def chute_local(mat: Material, h: float, theta_deg: float, g: float = 9.81,
     z = np.linspace(0.0, h, n)
     p = p_top + mat.rho_s * g * math.cos(th) * ph * (h - z)
     # Θ/(γ̇d)² and p/(ρs Θ) at φθ
-    HM = _H(mat, np.array([ph]))[0]
     if mat.variant == "stock":
+        HM = _H(mat, np.array([ph]))[0]
         gg = stock.g0_CarnahanStarling(ph)
         nu1 = stock.nu_Gidaspow(ph, 1.0, gg, 1.0, mat.d, mat.e)
         Tstar = float(nu1 / (model.K(ph, mat.e, gg) * mat.d))   # Θ/(γ̇ d)²
     else:
         Tstar = float(model.steady_shear(ph, mat.e, mat.mu, mat.params, regularised=True).T_star)
+        # H at the steady state (with shearRatio evaluated with the option: r = 1 there)
+        HM = float(_H(mat, np.array([ph]), np.array([Tstar * mat.d ** 2]), np.array([1.0]))[0])
     gd = np.sqrt(p / (mat.rho_s * HM * Tstar)) / mat.d
     T = Tstar * (gd * mat.d) ** 2
     # u = ∫0^z γ̇: γ̇ = A √(h + zt − z), zt = p_top/(ρs g cosθ φθ)
@@ -571,8 +784,7 @@ def chute(mat: Material, h: float, theta_deg: float, g: float = 9.81, *,
         T = np.maximum(y[1], 1e-12) * T0
         m = np.maximum(y[3], 1e-12) * M0
         p = mat.rho_s * g * c * m
-        phi = phi_from_p(mat, p, T)
-        gd = gamma_dot_from_tau(mat, phi, T, p * sn / c)
+        phi, gd = phi_gamma_dot_from_p_tau(mat, p, T, p * sn / c)
         return T, phi, gd, local(mat, phi, T, gd)
 
     def rhs(s, y):
@@ -586,6 +798,13 @@ def chute(mat: Material, h: float, theta_deg: float, g: float = 9.81, *,
 
     y0 = np.vstack([guess.u / U0, guess.Theta / T0, np.zeros_like(s),
                     (mt + ph0 * (h - guess.z)) / M0])
+    if mat.sheared:
+        # continuation from Table I's solution (the same scales: chute_local is the same)
+        ref = chute(mat.table_I, h, theta_deg, g, p_top=p_top, Theta_base=Theta_base, n=n,
+                    tol=tol, max_nodes=max_nodes)
+        s = ref.z / h
+        m_ref = ref.p / (mat.rho_s * g * c)
+        y0 = np.vstack([ref.u / U0, ref.Theta / T0, ref.q / q0, m_ref / M0])
     sol = solve_bvp(rhs, bc, s, y0, tol=tol, max_nodes=max_nodes)
     if not sol.success:
         raise NoSolution(f"chute BVP did not converge: {sol.message}")
@@ -593,7 +812,8 @@ def chute(mat: Material, h: float, theta_deg: float, g: float = 9.81, *,
     info = {"h": h, "theta": theta_deg, "g": g, "p_top": p_top, "Theta_base": Theta_base,
             "method": "solve_bvp", "tol": tol, "nodes": int(sol.x.size),
             "max_rms_residual": float(np.max(sol.rms_residuals)),
-            "e": mat.e, "mu": mat.mu, "d": mat.d, "rho_s": mat.rho_s}
+            "e": mat.e, "mu": mat.mu, "d": mat.d, "rho_s": mat.rho_s,
+            "shearCorrection": mat.shearCorrection}
     return _finish("chute", mat, sol.x * h, sol.y[0] * U0, T, phi, gd, sol.y[2] * q0, info)
 
 

@@ -7,7 +7,9 @@ slope, layer of h_count d at angle θ; units d = ρs = g = 1. A file is used whe
 accelerating, decelerating), ``global.u`` (mean velocity), ``derived`` (froude =
 u_mean/√(g cosθ h_count), thickness) and ``profiles`` (phi, ux, T).
 
-Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock): the steady, fully
+Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock, shearRatio,
+refit-shearRatio — the last two with ``shearCorrection shearRatio``, which every layer of
+this closed form leaves at Table I, r = 1, checked in the tests): the steady, fully
 developed layer with zero Θ flux at the base and at the free surface, which the BVP
 solves in closed form (:func:`bvp.chute_local`): every layer is in steady homogeneous
 shear at the one φθ with η_ss(φθ) = tanθ and the Bagnold profile
@@ -43,7 +45,10 @@ CASE = "chute"
 REPO = bvp.REPO
 DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "chute"
 FIGURE_DIR = REPO / "docs" / "figures" / "validation"
-MODELS = ("paper", "refit", "stock")
+MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+COLOURS = {"paper": "C0", "refit": "C1", "stock": "C2", "shearRatio": "C5",
+           "refit-shearRatio": "C6"}
+"""Line colours per model (shearRatio as in the cooling figures)."""
 MODEL_PAIRS = ((0.9, 0.5),)
 """(e, μ) drawn without DEM data (the inclinedChute tutorial's particles)."""
 
@@ -165,13 +170,15 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
             m, s = flow_data.profile(prof, q)
             a.errorbar(m, z, xerr=s, fmt="o", ms=3, color="k", label=f"DEM ({res.get('state')})")
     weight = ((res or {}).get("derived") or {}).get("weight_pressure")
-    for v, c in zip(MODELS, ("C0", "C1", "C2")):
+    for v in MODELS:
+        c = COLOURS[v]
         pr = predict(v, state, weight)
         if pr is None:
             ax[0].plot([], [], color=c, label=f"model {v}: no steady flow")
             continue
+        ls = ":" if v.endswith("shearRatio") else "-"   # drawn over their Table I twins
         for a, y in zip(ax, (pr.phi, pr.u, pr.Theta)):
-            a.plot(y, pr.z, "-", color=c, label=f"model {v}")
+            a.plot(y, pr.z, ls, color=c, label=f"model {v}")
     ax[0].set_xlabel("φ")
     ax[1].set_xlabel("u_x / √(g d)")
     ax[2].set_xlabel("T / (g d)")
@@ -183,6 +190,11 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
     out = save_figure(fig, path)
     plt.close(fig)
     return out
+
+
+FLOW_RULE_STYLES = (("paper", "-"), ("refit", "--"), ("stock", ":"), ("shearRatio", "-."))
+"""Models drawn in the flow-rule figure and their line styles (refit-shearRatio is
+refit's line: the closed form is Table I at r = 1)."""
 
 
 def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
@@ -200,7 +212,7 @@ def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
         if pts:
             ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts],
                         yerr=[p[1][1] or 0 for p in pts], fmt="o", color=col, label=f"DEM {th:g}°")
-        for v, ls in (("paper", "-"), ("refit", "--"), ("stock", ":")):
+        for v, ls in FLOW_RULE_STYLES:
             fr = []
             for h in hs:
                 pr = predict(v, {"theta": th, "h": h, "e": e, "mu": mu})
@@ -208,7 +220,7 @@ def plot_flow_rule(results, e: float, mu: float, path: Path) -> Path:
                           pr.mean_u / math.sqrt(math.cos(math.radians(th)) * h))
             if np.any(np.isfinite(fr)):
                 ax.plot(hs, fr, ls, color=col, lw=1, label=f"{th:g}°" if ls == "-" else None)
-    for v, ls in (("paper", "-"), ("refit", "--"), ("stock", ":")):
+    for v, ls in FLOW_RULE_STYLES:
         ax.plot([], [], ls, color="grey", label=f"model {v}")
     ax.set_xlabel("h / d")
     ax.set_ylabel("Fr = ū / √(g h cos θ)")
@@ -235,10 +247,14 @@ def plot_h_stop(results, e: float, mu: float, path: Path) -> Path:
     ax.plot([], [], "x", color="k", label="DEM stopped")
     ax.plot([], [], "o", color="C3", label="DEM steady")
     ax.plot([], [], "^", color="C4", label="DEM accelerating / other")
-    for v, c in zip(MODELS, ("C0", "C1", "C2")):
+    for v in MODELS:
+        c = COLOURS[v]
         ts, tm = theta_range(v, e, mu)
-        ax.axvline(ts, color=c, ls="-", label=f"{v}: θ_stop = {ts:.1f}°")
-        ax.axvline(tm, color=c, ls=":", label=f"{v}: θ_max = {tm:.1f}°")
+        lw = 3.0 if v.endswith("shearRatio") else 1.0       # under their Table I twins
+        ax.axvline(ts, color=c, ls="-", lw=lw, alpha=0.6 if lw > 1 else 1.0, zorder=1 if lw > 1 else 2,
+                   label=f"{v}: θ_stop = {ts:.1f}°")
+        ax.axvline(tm, color=c, ls=":", lw=lw, alpha=0.6 if lw > 1 else 1.0, zorder=1 if lw > 1 else 2,
+                   label=f"{v}: θ_max = {tm:.1f}°")
     ax.set_xlabel("θ (degrees)")
     ax.set_ylabel("h / d")
     ax.set_xlim(10, 35)

@@ -8,7 +8,8 @@ so T is in (γ̄d)² and stresses in ρs(γ̄d)². A result file is used when it
 tau, each ``{"mean": [...], "sem": [...]}``) give the core values (middle half of
 the gap).
 
-Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock), two ways:
+Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock, shearRatio and
+refit-shearRatio — paper and refit with ``shearCorrection shearRatio``), two ways:
 
 * ``<variant>``: the BVP of the gap with the OpenFOAM cases' walls (no slip,
   zero Θ flux). It is homogeneous simple shear at φ̄, γ̇ = γ̄ — so everything the
@@ -43,7 +44,10 @@ REPO = bvp.REPO
 DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "couette"
 FIGURE_DIR = REPO / "docs" / "figures" / "validation"
 CONVERGENCE = Path(__file__).resolve().parent / "cases" / "couette1D" / "convergence.json"
-MODELS = ("paper", "refit", "stock")
+MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+COLOURS = {"paper": "C0", "refit": "C1", "stock": "C2", "shearRatio": "C5",
+           "refit-shearRatio": "C6"}
+"""Line colours per model (shearRatio as in the cooling figures)."""
 MODEL_CURVES = ((0.9, 0.5, 20.0, 0.3), (0.9, 0.5, 20.0, 0.5))
 """(e, μ, H, φ̄) drawn without DEM data (the DEM campaign's states)."""
 
@@ -136,7 +140,7 @@ def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> 
 
 # ---------------------------------------------------------------------------- figures
 def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Path) -> Path:
-    """φ, u, T across the gap: DEM (if any) and the three model variants."""
+    """φ, u, T across the gap: DEM (if any) and the model variants of MODELS."""
     plt = flow_data.pyplot()
     fig, ax = plt.subplots(1, 3, figsize=(11, 3.6), sharey=True)
     H = state["H"]
@@ -147,14 +151,14 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
         for a, q in zip(ax, ("phi", "ux", "T")):
             m, s = flow_data.profile(prof, q)
             a.errorbar(m, z - z0, xerr=s, fmt="o", ms=3, color="k", label="DEM")
-    colours = {"paper": "C0", "refit": "C1", "stock": "C2"}
     for v in MODELS:
         try:
             pr = predict(v, state)
         except ValueError:
             continue
+        ls = ":" if v.endswith("shearRatio") else "-"   # drawn over their Table I twins
         for a, y in zip(ax, (pr.phi, pr.u, pr.Theta)):
-            a.plot(y, pr.z, "-", color=colours[v], label=f"model {v}")
+            a.plot(y, pr.z, ls, color=COLOURS[v], label=f"model {v}")
     ax[0].set_xlabel("φ")
     ax[1].set_xlabel("u_x / (γ̄ d)")
     ax[2].set_xlabel("T / (γ̄ d)²")
