@@ -334,14 +334,16 @@ def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> l
 
 def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR,
         foam: bool = True) -> list[Record]:
-    """The OpenFOAM verification series (paper N = 25…400, stock N = 25…200, paper with
-    a body force 0.6 m/s² N = 25…200: ~40 min on two loaded cores), then :func:`report`.
+    """The OpenFOAM verification series (paper and refit N = 25…400, stock N = 25…200,
+    paper with a body force 0.6 m/s² N = 25…200: ~50 min on two loaded cores), then
+    :func:`report`.
 
     The DEM Couette campaign is run by ``mkt dem`` (dem_calibration/campaigns); this
     uses whatever results it has committed.
     """
     if foam:
         series = [verify_foam(variant="paper", progress=progress),
+                  verify_foam(variant="refit", progress=progress),
                   verify_foam(ns=(25, 50, 100, 200), variant="stock", progress=progress),
                   verify_foam(ns=(25, 50, 100, 200), variant="paper", acceleration=0.6,
                               progress=progress)]

@@ -209,6 +209,55 @@ timePrecision   8;
 runTimeModifiable false;
 adjustTimeStep  no;
 """)
+    write_numerics(case, c.n_correctors)
+    write_block_mesh(case, c.n, c.h)
+    dz = c.h / c.n
+    zc = (np.arange(c.n) + 0.5) * dz
+    ulin = -c.U + 2.0 * c.U * zc / c.h
+    hom = bvp.couette_homogeneous(mat, c.h, c.U, c.phi_mean)
+    T0 = float(hom.Theta[0])
+    phi0: str = f"uniform {c.phi_mean!r}"
+    alpha0: str = f"uniform {1.0 - c.phi_mean!r}"
+    theta0: str = f"uniform {T0!r}"
+    if initial is not None:
+        zi = np.asarray(initial["z"], dtype=float)
+        ulin = np.interp(zc, zi, initial["u"])
+        ph = np.interp(zc, zi, initial["phi"])
+        ph *= c.phi_mean / ph.mean()       # the gap's exact solids inventory
+        phi0, alpha0 = _nonuniform(ph), _nonuniform(1.0 - ph)
+        theta0 = _nonuniform(np.interp(zc, zi, initial["Theta"]))
+    zg = "    \"(bottom|top)\" { type zeroGradient; }\n"
+    zero = case / "0"
+    _scalar(zero / "alpha.particles", "[0 0 0 0 0 0 0]", phi0, zg)
+    _scalar(zero / "alpha.air", "[0 0 0 0 0 0 0]", alpha0, zg)
+    tw = (zg if c.Theta_wall is None else
+          f"    \"(bottom|top)\" {{ type fixedValue; value uniform {c.Theta_wall!r}; }}\n")
+    _scalar(zero / "Theta.particles", "[0 2 -2 0 0 0 0]", theta0, tw)
+    for ph in ("particles", "air"):
+        _scalar(zero / f"T.{ph}", "[0 0 0 1 0 0 0]", "uniform 300", zg)
+        calc = "    \"(bottom|top)\" { type calculated; value uniform 0; }\n"
+        _scalar(zero / f"nut.{ph}", "[0 2 -1 0 0 0 0]", "uniform 0", calc)
+        _scalar(zero / f"alphat.{ph}", "[1 -1 -1 0 0 0 0]", "uniform 0", calc)
+        vec = "\n".join(f"({float(x)!r} 0 0)" for x in ulin)
+        _write(zero / f"U.{ph}", f"""\
+dimensions [0 1 -1 0 0 0 0];
+internalField nonuniform List<vector> {c.n}
+(
+{vec}
+);
+""" + _patches(f"""\
+    bottom {{ type fixedValue; value uniform ({-c.U!r} 0 0); }}
+    top {{ type fixedValue; value uniform ({c.U!r} 0 0); }}
+"""), "volVectorField")
+    _scalar(zero / "p", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
+            "    \"(bottom|top)\" { type calculated; value uniform 1e5; }\n")
+    _scalar(zero / "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
+            "    \"(bottom|top)\" { type fixedFluxPressure; value uniform 1e5; }\n")
+
+
+def write_numerics(case: Path, n_correctors: int) -> None:
+    """system/fvSchemes and system/fvSolution of the 1-D cases (second-order, tight
+    tolerances; ``n_correctors`` PIMPLE correctors)."""
     _write(case / "system" / "fvSchemes", """\
 ddtSchemes { default Euler; }
 gradSchemes { default Gauss linear; }
@@ -252,17 +301,22 @@ PIMPLE
     pRefValue       1e5;
 }
 relaxationFactors { equations { ".*" 1; } }
-""".replace("NCORRECTORS", str(c.n_correctors)))
-    dz = c.h / c.n
+""".replace("NCORRECTORS", str(n_correctors)))
+
+
+def write_block_mesh(case: Path, n: int, h: float) -> None:
+    """system/blockMeshDict: one cell along x (cyclic left/right) and y (empty), n cells
+    in z from the wall ``bottom`` (z = 0) to the wall ``top`` (z = h)."""
+    dz = h / n
     w = dz   # width of the single cell in x and y (any value: 1-D)
     _write(case / "system" / "blockMeshDict", f"""\
 scale 1;
 vertices
 (
     (0 0 0) ({w!r} 0 0) ({w!r} {w!r} 0) (0 {w!r} 0)
-    (0 0 {c.h!r}) ({w!r} 0 {c.h!r}) ({w!r} {w!r} {c.h!r}) (0 {w!r} {c.h!r})
+    (0 0 {h!r}) ({w!r} 0 {h!r}) ({w!r} {w!r} {h!r}) (0 {w!r} {h!r})
 );
-blocks ( hex (0 1 2 3 4 5 6 7) (1 1 {c.n}) simpleGrading (1 1 1) );
+blocks ( hex (0 1 2 3 4 5 6 7) (1 1 {n}) simpleGrading (1 1 1) );
 boundary
 (
     left {{ type cyclic; neighbourPatch right; faces ( (0 4 7 3) ); }}
@@ -272,47 +326,6 @@ boundary
     frontAndBack {{ type empty; faces ( (0 1 5 4) (3 7 6 2) ); }}
 );
 """)
-    zc = (np.arange(c.n) + 0.5) * dz
-    ulin = -c.U + 2.0 * c.U * zc / c.h
-    hom = bvp.couette_homogeneous(mat, c.h, c.U, c.phi_mean)
-    T0 = float(hom.Theta[0])
-    phi0: str = f"uniform {c.phi_mean!r}"
-    alpha0: str = f"uniform {1.0 - c.phi_mean!r}"
-    theta0: str = f"uniform {T0!r}"
-    if initial is not None:
-        zi = np.asarray(initial["z"], dtype=float)
-        ulin = np.interp(zc, zi, initial["u"])
-        ph = np.interp(zc, zi, initial["phi"])
-        ph *= c.phi_mean / ph.mean()       # the gap's exact solids inventory
-        phi0, alpha0 = _nonuniform(ph), _nonuniform(1.0 - ph)
-        theta0 = _nonuniform(np.interp(zc, zi, initial["Theta"]))
-    zg = "    \"(bottom|top)\" { type zeroGradient; }\n"
-    zero = case / "0"
-    _scalar(zero / "alpha.particles", "[0 0 0 0 0 0 0]", phi0, zg)
-    _scalar(zero / "alpha.air", "[0 0 0 0 0 0 0]", alpha0, zg)
-    tw = (zg if c.Theta_wall is None else
-          f"    \"(bottom|top)\" {{ type fixedValue; value uniform {c.Theta_wall!r}; }}\n")
-    _scalar(zero / "Theta.particles", "[0 2 -2 0 0 0 0]", theta0, tw)
-    for ph in ("particles", "air"):
-        _scalar(zero / f"T.{ph}", "[0 0 0 1 0 0 0]", "uniform 300", zg)
-        calc = "    \"(bottom|top)\" { type calculated; value uniform 0; }\n"
-        _scalar(zero / f"nut.{ph}", "[0 2 -1 0 0 0 0]", "uniform 0", calc)
-        _scalar(zero / f"alphat.{ph}", "[1 -1 -1 0 0 0 0]", "uniform 0", calc)
-        vec = "\n".join(f"({float(x)!r} 0 0)" for x in ulin)
-        _write(zero / f"U.{ph}", f"""\
-dimensions [0 1 -1 0 0 0 0];
-internalField nonuniform List<vector> {c.n}
-(
-{vec}
-);
-""" + _patches(f"""\
-    bottom {{ type fixedValue; value uniform ({-c.U!r} 0 0); }}
-    top {{ type fixedValue; value uniform ({c.U!r} 0 0); }}
-"""), "volVectorField")
-    _scalar(zero / "p", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
-            "    \"(bottom|top)\" { type calculated; value uniform 1e5; }\n")
-    _scalar(zero / "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
-            "    \"(bottom|top)\" { type fixedFluxPressure; value uniform 1e5; }\n")
 
 
 def run_case(case: Path, nice: int = 10) -> float:
@@ -390,6 +403,20 @@ def compare(state: dict[str, np.ndarray], prof: bvp.Profile, h: float) -> dict[s
             for k in ("u", "Theta", "phi")}
 
 
+def drag_coefficient(state: dict[str, np.ndarray], d: float = 1e-3, rho_gas: float = RHO_GAS,
+                     mu_gas: float = MU_GAS) -> tuple[np.ndarray, np.ndarray]:
+    """Schiller–Naumann drag coefficient K (kg/(m³ s)) per cell and the slip |u − u_air| (m/s).
+
+    K = 0.75 Cd Re ρg νg φ/d², Cd Re = 24(1 + 0.15 Re^0.687) (Re < 1000) or 0.44 Re,
+    Re = max(|u − u_air| d/νg, 1e-3) (the case's residualRe).
+    """
+    nu_g = mu_gas / rho_gas
+    slip = np.abs(state["u"] - state["u_air"])
+    Re = np.maximum(slip * d / nu_g, 1e-3)
+    CdRe = np.where(Re < 1000, 24.0 * (1.0 + 0.15 * Re ** 0.687), 0.44 * Re)
+    return 0.75 * CdRe * rho_gas * nu_g * state["phi"] / d ** 2, slip
+
+
 def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, d: float = 1e-3) -> dict[str, float]:
     """Size of the gas's terms relative to the particle terms (Schiller–Naumann drag).
 
@@ -397,11 +424,7 @@ def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, d: float = 1e-3) 
     Re = |u − u_air| d/νg.  Returns the drag force K|Δu| over τ/h (the stress
     gradient scale), and the drag damping 3KΘ of the Θ equation over Γ.
     """
-    nu_g = MU_GAS / RHO_GAS
-    slip = np.abs(state["u"] - state["u_air"])
-    Re = np.maximum(slip * d / nu_g, 1e-3)
-    CdRe = np.where(Re < 1000, 24.0 * (1.0 + 0.15 * Re ** 0.687), 0.44 * Re)
-    K = 0.75 * CdRe * RHO_GAS * nu_g * state["phi"] / d ** 2
+    K, slip = drag_coefficient(state, d)
     n = slip.size
     zc = (np.arange(n) + 0.5) * prof.z[-1] / n
     Gamma = np.interp(zc, prof.z, prof.Gamma)
