@@ -1,10 +1,12 @@
 """Finite-size study: T*, p* and tau/p at N = 2048, 8192, 32768 against the statistical error.
 
 Reads the finished points of the campaigns finite_size_N{2048,8192,32768} (docs/dem.md,
-"Finite-size study") and prints, per state point and quantity, the three values with
-their block-averaged standard errors, z = (q_2048 - q_32768)/sqrt(s_2048^2 + s_32768^2),
-and the size effect of the N = 2048 data from a weighted fit q(N) = q_inf + a/N:
-a/2048 +- its standard error, also relative to q_inf.
+"Finite-size study") and prints, per state point and quantity, the values at every size
+that has finished that point (at least two) with their block-averaged standard errors,
+z = (q_small - q_large)/sqrt(s_small^2 + s_large^2) between the smallest and the largest
+size present, and, where all three sizes exist, the size effect of the N = 2048 data from
+a weighted fit q(N) = q_inf + a/N: a/2048 +- its standard error, also relative to q_inf.
+Points finished at one size only are listed as such.
 
     .venv/bin/python dem_calibration/finite_size.py [DIR_2048 DIR_8192 DIR_32768]
 """
@@ -15,36 +17,72 @@ from pathlib import Path
 
 import numpy as np
 
-from mkt.dem.store import results_table
-
 SIZES = (2048, 8192, 32768)
+QUANTITIES = ("T_star", "p_star", "eta")
 HERE = Path(__file__).resolve().parent
 
 
+def size_effect(N: np.ndarray, q: np.ndarray, s: np.ndarray) -> dict[str, float]:
+    """Size effect of one quantity measured at particle numbers N (ascending, >= 2 sizes)
+    with means q and standard errors s.
+
+    Returns z = (q[0] - q[-1]) / sqrt(s[0]^2 + s[-1]^2) (smallest against largest N),
+    diff = q[0] - q[-1] and its error; with three or more sizes also the weighted
+    least-squares fit q(N) = q_inf + a/N: q_inf, a, and the size effect of the smallest
+    size a/N[0] with its standard error (from the fit's covariance, errors taken as
+    known: no rescaling by the fit's chi^2) and chi2 of the fit (dof = len(N) - 2)."""
+    N, q, s = (np.asarray(x, dtype=float) for x in (N, q, s))
+    if N.size < 2 or not (N.size == q.size == s.size):
+        raise ValueError(f"size_effect: need >= 2 sizes with a value and an error each, "
+                         f"got N={N.tolist()}, q={q.tolist()}, s={s.tolist()}")
+    if np.any(s <= 0) or np.any(np.diff(N) <= 0):
+        raise ValueError(f"size_effect: N must ascend and errors be > 0, "
+                         f"got N={N.tolist()}, s={s.tolist()}")
+    out = {"diff": float(q[0] - q[-1]), "diff_se": float(np.hypot(s[0], s[-1]))}
+    out["z"] = out["diff"] / out["diff_se"]
+    if N.size >= 3:
+        A = np.vstack([np.ones_like(N), 1.0 / N]).T / s[:, None]
+        (q_inf, a), *_ = np.linalg.lstsq(A, q / s, rcond=None)
+        cov = np.linalg.inv(A.T @ A)
+        r = (q - q_inf - a / N) / s
+        out.update(q_inf=float(q_inf), a=float(a), effect=float(a / N[0]),
+                   effect_se=float(np.sqrt(cov[1, 1]) / N[0]), chi2=float(r @ r))
+    return out
+
+
 def main(argv: list[str]) -> int:
+    from mkt.dem.store import results_table
+
     dirs = dict(zip(SIZES, argv)) if argv else {
         N: HERE / "data" / "finite_size" / f"N{N}" for N in SIZES}
-    tab = {N: results_table(Path(dirs[N]), require_settled=False) for N in SIZES}
+    tab = {N: results_table(Path(dirs[N]), require_settled=False)
+           for N in SIZES if Path(dirs[N]).is_dir()}
     rows = {N: {(t["mu"][i], t["e"][i], t["phi"][i]): i for i in range(len(t["phi"]))}
             for N, t in tab.items()}
-    common = sorted(set.intersection(*(set(r) for r in rows.values())))
-    if not common:
-        print("no state point finished at all three sizes yet")
+    points = sorted(set().union(*(set(r) for r in rows.values()))) if rows else []
+    if not points:
+        print("no state point finished yet")
         return 1
-    n_inv = 1.0 / np.array(SIZES, dtype=float)
-    for q in ("T_star", "p_star", "eta"):
-        for k in common:
-            m = np.array([tab[N][q][rows[N][k]] for N in SIZES])
-            s = np.array([tab[N][q + "_sem"][rows[N][k]] for N in SIZES])
-            A = np.vstack([np.ones(3), n_inv]).T / s[:, None]
-            q_inf, a = np.linalg.lstsq(A, m / s, rcond=None)[0]
-            cov = np.linalg.inv(A.T @ A)
-            d, sd = a / SIZES[0], np.sqrt(cov[1, 1]) / SIZES[0]
-            z = (m[0] - m[-1]) / np.hypot(s[0], s[-1])
-            print(f"{q:7s} mu={k[0]:.2g} e={k[1]:.2g} phi={k[2]:.3f}: "
-                  + "  ".join(f"N={N}: {mi:.4g}±{si:.2g}" for N, mi, si in zip(SIZES, m, s))
-                  + f"  z(2048 vs 32768) = {z:+.1f};  a/2048 = {d:+.3g}±{sd:.2g} "
-                    f"({100 * d / q_inf:+.1f} % of q_inf)")
+    for k in points:
+        sizes = [N for N in SIZES if k in rows.get(N, {})]
+        if len(sizes) < 2:
+            print(f"mu={k[0]:.2g} e={k[1]:.2g} phi={k[2]:.3f}: finished at N = {sizes[0]} only")
+    for q in QUANTITIES:
+        for k in points:
+            sizes = [N for N in SIZES if k in rows.get(N, {})]
+            if len(sizes) < 2:
+                continue
+            m = np.array([tab[N][q][rows[N][k]] for N in sizes])
+            s = np.array([tab[N][q + "_sem"][rows[N][k]] for N in sizes])
+            r = size_effect(np.array(sizes), m, s)
+            line = (f"{q:7s} mu={k[0]:.2g} e={k[1]:.2g} phi={k[2]:.3f}: "
+                    + "  ".join(f"N={N}: {mi:.4g}±{si:.2g}" for N, mi, si in zip(sizes, m, s))
+                    + f"  z({sizes[0]} vs {sizes[-1]}) = {r['z']:+.1f}"
+                    + f" (diff {100 * r['diff'] / m[-1]:+.1f} ± {100 * r['diff_se'] / m[-1]:.1f} %)")
+            if "effect" in r:
+                line += (f";  a/{sizes[0]} = {r['effect']:+.3g}±{r['effect_se']:.2g} "
+                         f"({100 * r['effect'] / r['q_inf']:+.1f} % of q_inf, chi2 {r['chi2']:.1f})")
+            print(line)
     return 0
 
 
