@@ -46,6 +46,9 @@ __all__ = ["Outcome", "verify_closures", "verify_stock", "verify_ras", "verify_s
 STOCK_ALPHA_MAX = 0.63
 STOCK_ALPHA_MIN_FRICTION = 0.5
 STOCK_HS_L = 5e-4
+SHEAR_CORRECTION_DEFAULT = "none"
+"""The C++ default of shearCorrection (ChialvoSundaresanClosures::shearCorrectionDefault,
+ChialvoSundaresanClosures.H): the reference of the sets that do not set the keyword."""
 
 
 @dataclass
@@ -132,6 +135,30 @@ def _mkt_model_sets(params: Parameters, coeffs_file: Path | None) -> str:
 {body}
             mu 0;
         }}
+    }}
+    mktShearRatio
+    {{
+        prefix                  mktShearRatio;
+        closures                yes;
+        conductivityCorrection  none;
+        ChialvoSundaresanCoeffs
+        {{
+{body}
+            mu 0;
+            shearCorrection shearRatio;
+        }}
+    }}
+    mktShearNone
+    {{
+        prefix                  mktShearNone;
+        closures                yes;
+        conductivityCorrection  none;
+        ChialvoSundaresanCoeffs
+        {{
+{body}
+            mu 0;
+            shearCorrection none;
+        }}
     }}"""
 
 
@@ -176,10 +203,20 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
     pts = pts_mod.model_point_set(params, reduced=reduced)
     with tempfile.TemporaryDirectory(prefix="mkt-verify-", dir=workdir) as tmp:
         cpp = _evaluate(family, pts, _mkt_model_sets(params, coeffs_file), Path(tmp))
-    ref = refs.mkt_references(pts, params, "mkt", "none", submodels=True)
+    ref = refs.mkt_references(pts, params, "mkt", "none", submodels=True,
+                              shearCorrection=SHEAR_CORRECTION_DEFAULT)
     ref.update({k: v for k, v in refs.mkt_references(pts, params, "mktDeltaTau", "deltaTau",
-                                                      submodels=False).items()
+                                                      submodels=False,
+                                                      shearCorrection=SHEAR_CORRECTION_DEFAULT
+                                                      ).items()
                 if k.startswith("mktDeltaTau.closures.kappa")})
+    # shearCorrection (beyond the paper) set explicitly, each value against its
+    # reference: every closure of the RAS model
+    for prefix, sc in (("mktShearRatio", "shearRatio"), ("mktShearNone", "none")):
+        ref.update({k: v for k, v in refs.mkt_references(pts, params, prefix, "none",
+                                                          submodels=False,
+                                                          shearCorrection=sc).items()
+                    if k.startswith(prefix + ".")})
     results, errs = cmp.compare(cpp, ref)
     title = (f"mkt closures, {family} family ({runner.FAMILIES[family][1]}): "
              f"{len(pts)} states{' (reduced set)' if reduced else ''}")
@@ -231,7 +268,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     if args.steady_shear or args.steady_shear_only:
         for f in fams:
             checks.append(lambda f=f: verify_steady_shear(prm, coeffs, args.reduced, out,
-                                                          family=f))
+                                                          family=f,
+                                                          shearCorrection=args.shear_correction))
     for check in checks:
         o = check()
         outcomes.append(o)
@@ -268,6 +306,10 @@ def add_subparser(subparsers) -> None:
                    help="also run the dynamic homogeneous simple-shear check")
     p.add_argument("--steady-shear-only", action="store_true",
                    help="only the dynamic homogeneous simple-shear check")
+    p.add_argument("--shear-correction", choices=("none", "shearRatio"), default=None,
+                   help="shearCorrection written into the steady-shear check's "
+                        "ChialvoSundaresanCoeffs (default: not written, the C++ default); "
+                        "the closures and RAS checks always cover both values")
     p.add_argument("--reduced", action="store_true",
                    help="a reduced point set (the test suite's; seconds)")
     p.add_argument("--params", metavar="FILE",

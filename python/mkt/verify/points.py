@@ -64,6 +64,12 @@ def _phi_values(phic: float, delta: float, phi_min: float, reduced: bool) -> lis
     return out
 
 
+SHEAR_RATIOS = (0.0, 0.3, 0.9, 1.0 - 1e-9, 1.0, 1.5)
+"""Shear ratios r = γ̇d/√(T/M) of the added states (shearCorrection shearRatio):
+r < 1, just below 1, r = 1 (steady simple shear, T = M(γ̇d)², Eq. 29), r > 1; r = 0
+is γ̇ = 0 at the steady temperature of γ̇ = 1 1/s."""
+
+
 def model_point_set(params: Parameters, reduced: bool = False) -> PointSet:
     """States covering the regularised closures of docs/model.md.
 
@@ -71,6 +77,9 @@ def model_point_set(params: Parameters, reduced: bool = False) -> PointSet:
     point φc − deltaPhiReg, at and beyond φc up to 1; μ on and between the Table II
     nodes; e from 0.5 to 0.99 and e = 1 with μ = 0; T from 0 to 100 m²/s² (Θ → 0);
     γ̇ from 0 (zero shear, χ = 0) to 100 1/s, including γ̇ below gammaDotMin.
+    Added: states of prescribed shear ratio r = γ̇d/√(T/M) (:data:`SHEAR_RATIOS`,
+    M of Eq. 30 with Table I's g0; tags "r=..."), for shearCorrection shearRatio,
+    whose weight changes at r = 1 (steady simple shear is r = 1).
     """
     nodes = list(params.muTable)
     between = [0.5 * (a + b) for a, b in zip(nodes[:-1], nodes[1:])]
@@ -96,12 +105,38 @@ def model_point_set(params: Parameters, reduced: bool = False) -> PointSet:
             k = len(rows)
             d, rho = dr[k % 2]
             rows.append((phi, T, gd, e, m, d, rho, tag if e < 1 else tag + ", e=1"))
+        rows += _shear_ratio_rows(params, phis, es, mu, dr, reduced, len(rows))
     phi, T, gd, e, mu, d, rho, tag = (np.array(c) for c in zip(*rows))
     phi, T, gd, e, mu, d, rho = (np.asarray(a, dtype=np.float64) for a in (phi, T, gd, e, mu, d, rho))
     pe = np.maximum(phi, params.phiMin)
     g0 = model.g0(pe, mu, params, regularised=True)
     g0p = model.g0_prime(pe, mu, params, regularised=True)
     return PointSet(phi, T, gd, e, mu, d, rho, g0, g0p, tag.astype(str))
+
+
+def _shear_ratio_rows(params: Parameters, phis, es, mu: float, dr, reduced: bool,
+                      k0: int) -> list[tuple]:
+    """States (φ, T, γ̇, e, μ, d, ρs, tag) at the shear ratios of SHEAR_RATIOS: the
+    steady temperature T = M (γ̇₁d)² of a reference shear rate γ̇₁ (Eq. 29, M of
+    Eq. 30 with Table I's g0) and the shear rate γ̇ = r γ̇₁. φ = 0 is left out
+    (the closures see phiMin, already covered)."""
+    ratios = (0.0, 0.3, 1.0, 1.5) if reduced else SHEAR_RATIOS
+    gd1s = (10.0,) if reduced else (1.0, 100.0)
+    keys = []
+    for e, (phi, tag) in itertools.product(es, phis):
+        if phi <= 0.0:
+            continue
+        for gd1, r in itertools.product(gd1s, ratios):
+            d, rho = dr[(k0 + len(keys)) % 2]
+            keys.append((phi, gd1, r, e, d, rho, tag))
+    if not keys:
+        return []
+    phi, gd1, r, e, d, rho = (np.array([k[i] for k in keys], dtype=np.float64)
+                              for i in range(6))
+    M = model.source_terms(phi, 0.0, 0.0, e, mu, d, rho, params).M
+    T = M * (gd1 * d) ** 2
+    return [(k[0], float(Ti), k[2] * k[1], k[3], mu, k[4], k[5], f"{k[6]}, r={k[2]:g}")
+            for k, Ti in zip(keys, T)]
 
 
 def stock_point_set(alpha_max: float, reduced: bool = False) -> PointSet:

@@ -20,6 +20,10 @@ Two modes per (e, μ) group:
   dominates every other term by > 10²⁰) and the fields are those of the given state.
   Cells with φ = 0 are left out in this mode: there the ddt coefficient vanishes and
   Θ is set by the other terms of the equation.
+
+Groups with ``shearCorrection shearRatio`` (beyond the paper) add, in the transport
+mode, states of prescribed shear ratio r = γ̇d/√(T/M) (r < 1, r = 1, r > 1); with
+equilibrium on, Θ = M(γ̇d)² stays Table I's and the fields there (r = 1) are Table I.
 """
 
 from __future__ import annotations
@@ -51,14 +55,29 @@ class Group:
     mu: float
     conductivityCorrection: str
     equilibrium: bool
+    shearCorrection: str | None = None
+    """None: the keyword is not written (the C++ default, SHEAR_CORRECTION_DEFAULT)."""
 
 
 FULL_GROUPS = (Group(0.9, 0.3, "none", True), Group(0.9, 0.3, "none", False),
                Group(0.99, 0.0, "deltaTau", False), Group(0.7, 0.2, "none", True),
                Group(0.7, 0.2, "deltaTau", False), Group(1.0, 0.0, "none", True),
-               Group(0.5, 1.0, "deltaTau", True), Group(0.5, 1.0, "none", False))
+               Group(0.5, 1.0, "deltaTau", True), Group(0.5, 1.0, "none", False),
+               Group(0.9, 0.3, "none", False, "shearRatio"),
+               Group(0.7, 0.2, "deltaTau", True, "shearRatio"),
+               Group(0.99, 0.0, "deltaTau", False, "shearRatio"),
+               Group(1.0, 0.0, "none", False, "shearRatio"),
+               Group(0.5, 1.0, "none", False, "shearRatio"))
 REDUCED_GROUPS = (Group(0.9, 0.3, "none", True), Group(0.9, 0.3, "none", False),
                   Group(0.99, 0.0, "deltaTau", False))
+SHEAR_RATIO_GROUPS = (Group(0.9, 0.3, "none", False, "shearRatio"),
+                      Group(0.9, 0.3, "none", True, "shearRatio"))
+"""The reduced set's groups with shearCorrection shearRatio (the full set has its own)."""
+
+
+def _shear_correction(g: Group) -> str:
+    from . import SHEAR_CORRECTION_DEFAULT
+    return SHEAR_CORRECTION_DEFAULT if g.shearCorrection is None else g.shearCorrection
 
 
 def _states(params: Parameters, g: Group, reduced: bool) -> tuple[np.ndarray, ...]:
@@ -68,6 +87,16 @@ def _states(params: Parameters, g: Group, reduced: bool) -> tuple[np.ndarray, ..
     Ts = [0.0, 1e-4, 0.01, 1.0, THETA_MAX] if not reduced else [0.0, 0.01, 1.0]
     gds = [0.0, 1e-7, 1e-3, 1.0, 100.0] if not reduced else [0.0, 1e-3, 10.0]
     rows = [(p, t, T, gd) for (p, t) in zip(phis, tags) for T in Ts for gd in gds]
+    if g.shearCorrection == "shearRatio" and not g.equilibrium:
+        # states of prescribed shear ratio r = gd d/sqrt(T/M): T = M (gd1 d)^2
+        # (Eq. 29, Table I's M) with gd = r gd1, r < 1, = 1 (steady shear), > 1
+        gd1 = 10.0
+        M = model.source_terms(np.array(phis, dtype=float), 0.0, 0.0, g.e, g.mu, D, RHO_S,
+                               params).M
+        for (p, t), m in zip(zip(phis, tags), M):
+            if np.isfinite(m) and m * (gd1 * D) ** 2 <= THETA_MAX:   # the model's limiter
+                rows += [(p, f"{t}, r={r:g}", float(m) * (gd1 * D) ** 2, r * gd1)
+                         for r in (0.0, 0.3, 0.9, 1.0, 1.5)]
     if not g.equilibrium:
         rows = [r for r in rows if r[0] > 0.0]
     phi, tag, T, gd = (np.array(c) for c in zip(*rows))
@@ -103,6 +132,7 @@ def _write_case(case: Path, params_body: str, g: Group, phi, T, gd,
         mu                      {g.mu!r};
         equilibrium             {'on' if g.equilibrium else 'off'};
         conductivityCorrection  {g.conductivityCorrection};
+{"" if g.shearCorrection is None else f"        shearCorrection         {g.shearCorrection};"}
         residualAlpha           1e-4;
         maxNut                  {MAX_NUT!r};
         frictionalStressModel   none;
@@ -171,6 +201,7 @@ def _references(phi, T, gd, g: Group, params: Parameters,
     """References; Θ against the expected value, every other field at the model's Θ."""
     e = np.full_like(phi, g.e)
     mu = np.full_like(phi, g.mu)
+    sc = _shear_correction(g)
     if g.equilibrium:
         st0 = model.source_terms(phi, np.zeros_like(phi), gd, e, mu, D, RHO_S, params)
         gdd = gd * D
@@ -181,9 +212,11 @@ def _references(phi, T, gd, g: Group, params: Parameters,
         Tm = T
     T_expected = Tm
     Tm = np.maximum(np.asarray(T_model, dtype=np.float64), 0.0)
-    r = refs.ras_references(phi, Tm, gd, e, mu, D, RHO_S, params, g.conductivityCorrection)
+    r = refs.ras_references(phi, Tm, gd, e, mu, D, RHO_S, params, g.conductivityCorrection,
+                            sc)
     st = model.source_terms(phi, Tm, gd, e, mu, D, RHO_S, params,
-                            conductivityCorrection=g.conductivityCorrection)
+                            conductivityCorrection=g.conductivityCorrection,
+                            shearCorrection=sc)
     a = params.alpha
     with np.errstate(divide="ignore", invalid="ignore"):
         cB = np.where(st.B > 0, (a + st.beta) / st.B, 1.0)
@@ -221,8 +254,10 @@ def _references(phi, T, gd, g: Group, params: Parameters,
 
 def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
                coeffs_file: Path | None = None, reduced: bool = False,
-               out: Path | None = None, workdir: Path | None = None):
-    """The RAS model on N-cell meshes against mkt.model.source_terms."""
+               out: Path | None = None, workdir: Path | None = None,
+               groups: tuple[Group, ...] | None = None):
+    """The RAS model on N-cell meshes against mkt.model.source_terms (``groups``:
+    the (e, μ, options) groups; default those of the full or the reduced set)."""
     from . import Outcome, _coeffs_body, _finish
     from ..params import DEFAULT
 
@@ -230,7 +265,8 @@ def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
     t0 = time.perf_counter()
     app = runner.find_app(family)
     runner.plugin_library(family)
-    groups = REDUCED_GROUPS if reduced else FULL_GROUPS
+    if groups is None:
+        groups = (REDUCED_GROUPS + SHEAR_RATIO_GROUPS) if reduced else FULL_GROUPS
     body = _coeffs_body(params, coeffs_file)
     allres: dict[str, list] = {}
     allerr: dict[str, list] = {}
@@ -245,7 +281,8 @@ def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
             ref, _ = _references(phi, T, gd, g, params, cpp["ras.Theta"])
             res, err = cmp.compare(cpp, ref)
             label = (f"e={g.e:g} mu={g.mu:g} {'equilibrium' if g.equilibrium else 'transport'}"
-                     f" {g.conductivityCorrection}")
+                     f" {g.conductivityCorrection}"
+                     + ("" if g.shearCorrection is None else f" {g.shearCorrection}"))
             for r in res:
                 allres.setdefault(r.name, []).append((r, len(phis) and sum(len(p) for p in phis)))
             for kq, v in err.items():
@@ -273,5 +310,5 @@ def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
     pts = pts_mod.PointSet(phi_all, *(np.zeros_like(phi_all),) * 8, tag_all)
     title = (f"mkt RAS model ChialvoSundaresan on N-cell meshes, {family} family: "
              f"{len(phi_all)} cells in {len(groups)} groups (e, mu, equilibrium on/off, "
-             f"conductivityCorrection){' (reduced set)' if reduced else ''}")
+             f"conductivityCorrection, shearCorrection){' (reduced set)' if reduced else ''}")
     return _finish(title, merged, errs, pts, out, f"ras-{family}", t0)

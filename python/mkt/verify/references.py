@@ -22,7 +22,7 @@ from ..params import Parameters
 from .points import PointSet
 
 __all__ = ["Reference", "TOL_CLOSED_FORM", "TOL_EXACT", "mkt_references", "stock_references",
-           "ras_references"]
+           "ras_references", "shear_weight"]
 
 TOL_EXACT = 0.0
 TOL_CLOSED_FORM = 1e-12
@@ -64,14 +64,28 @@ def _inputs(pts: PointSet) -> dict[str, Reference]:
             for k, v in pts.states().items()}
 
 
+def shear_weight(pts: PointSet, params: Parameters, shearCorrection: str) -> np.ndarray:
+    """The weight w(r) that model.source_terms applies (1 for ``none``)."""
+    if shearCorrection == "none":
+        return np.ones_like(pts.phi)
+    pe = np.maximum(pts.phi, params.phiMin)
+    phic = params.interpolate(params.phicTable, pts.mu)
+    g = model._g0_CS2013(pe, phic, params.alpha2, params.deltaPhiReg, True)[0]
+    ef = pts.e - model._f(pts.mu, params)
+    return model._shear_ratio_weight(pe, pts.T, pts.gamma_dot * pts.d, pts.e, ef, g, phic,
+                                     params)[0]
+
+
 def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
                    conductivityCorrection: str = "none", submodels: bool = True,
-                   torquato=(0.636, 0.49, 1e-3, 1e-6)) -> dict[str, Reference]:
+                   torquato=(0.636, 0.49, 1e-3, 1e-6),
+                   shearCorrection: str = "none") -> dict[str, Reference]:
     """References of the plug-in's sub-models and of the RAS model's closures."""
     out = _inputs(pts)
     p0, T, gd, e, mu, d, rho = pts.phi, pts.T, pts.gamma_dot, pts.e, pts.mu, pts.d, pts.rho_s
     st = model.source_terms(p0, T, gd, e, mu, d, rho, params,
-                            conductivityCorrection=conductivityCorrection)
+                            conductivityCorrection=conductivityCorrection,
+                            shearCorrection=shearCorrection)
     pe = st.phi_e
     a = params.alpha
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -106,6 +120,11 @@ def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
         "eeff": _ref(st.eeff), "psi": _ref(st.psi),
         "phic": _ref(st.phic, tol=TOL_EXACT, reason=REASON_EXACT_TABLE),
         "etas": _ref(st.etas, tol=TOL_EXACT, reason=REASON_EXACT_TABLE),
+        "shearWeight": (_ref(shear_weight(pts, params, shearCorrection),
+                             source="w(r) of shearCorrection shearRatio")
+                        if shearCorrection != "none" else
+                        _ref(np.ones_like(p0), tol=TOL_EXACT,
+                             reason="shearCorrection none: w = 1 exactly (Table I)")),
     }
     out.update({c + k: v for k, v in q.items()})
     if submodels:
@@ -160,10 +179,12 @@ def stock_references(pts: PointSet, alpha_max: float, L: float, alpha_min_fricti
 
 
 def ras_references(phi, T, gamma_dot, e, mu, d, rho, params: Parameters,
-                   conductivityCorrection: str = "none") -> dict[str, np.ndarray]:
+                   conductivityCorrection: str = "none",
+                   shearCorrection: str = "none") -> dict[str, np.ndarray]:
     """Per-cell fields of the RAS model at a given state (model.source_terms)."""
     st = model.source_terms(phi, T, gamma_dot, e, mu, d, rho, params,
-                            conductivityCorrection=conductivityCorrection)
+                            conductivityCorrection=conductivityCorrection,
+                            shearCorrection=shearCorrection)
     return {"nut": st.nuInertial + st.nuYield, "nuYield": st.nuYield, "kappa": st.kappa,
             "lambda": st.lambda_, "pPrime": st.pPrime, "ps": st.p, "chi": st.chi,
             "Gamma": st.Gamma, "Jvis": st.Jvis, "gs0": st.g0, "gammaDot": np.asarray(gamma_dot)}

@@ -102,17 +102,31 @@ def run_case(work: Path, phis, e: float, mu: float, coeffs_body: str | None,
 
 def verify_steady_shear(params: Parameters | None = None, coeffs_file: Path | None = None,
                         reduced: bool = False, out: Path | None = None,
-                        workdir: Path | None = None, family: str = "twoPhaseEuler"):
-    """Steady T, p and τ/p of the real RAS model against mkt.model.steady_shear."""
+                        workdir: Path | None = None, family: str = "twoPhaseEuler",
+                        shearCorrection: str | None = None):
+    """Steady T, p and τ/p of the real RAS model against mkt.model.steady_shear.
+
+    ``shearCorrection`` (``none`` | ``shearRatio``) is written into the model's
+    ChialvoSundaresanCoeffs (None: not written, the C++ default). The reference is
+    Table I's steady state for both: steady simple shear has r = 1, where shearRatio
+    is Table I (docs/model.md).
+    """
     from . import Outcome, _coeffs_body, _finish
     from ..params import DEFAULT
+    from ..model import SHEAR_CORRECTIONS
     from .references import Reference
 
     params = DEFAULT if params is None else params
+    if shearCorrection is not None and shearCorrection not in SHEAR_CORRECTIONS:
+        raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
+                         f"{', '.join(SHEAR_CORRECTIONS)}")
     t0 = time.perf_counter()
     runner.plugin_library(family)
     phis, es, mus = pts_mod.steady_shear_set(reduced)
     body = _coeffs_body(params, coeffs_file)
+    if shearCorrection is not None:
+        body = body.rstrip("\n") + f"\nshearCorrection {shearCorrection};\n"
+    stem = f"steady-shear-{family}" + ("" if shearCorrection is None else f"-{shearCorrection}")
     cols: dict[str, list] = {}
     rows = []
     with tempfile.TemporaryDirectory(prefix="mkt-verify-shear-", dir=workdir) as tmp:
@@ -152,11 +166,13 @@ def verify_steady_shear(params: Parameters | None = None, coeffs_file: Path | No
     solver = {"twoPhaseEuler": "twoPhaseEulerFoam", "reacting": "reactingTwoPhaseEulerFoam",
               "multiphase": "reactingMultiphaseEulerFoam"}[family]
     title = (f"homogeneous simple shear through the RAS model ChialvoSundaresan "
-             f"({solver}, tutorials/homogeneousShear): {len(rows)} states, "
+             f"({solver}, tutorials/homogeneousShear"
+             + ("" if shearCorrection is None else f", shearCorrection {shearCorrection}")
+             + f"): {len(rows)} states, "
              f"phi {min(phis):g}-{max(phis):g}, e {es}, mu {mus}; steadiness: max relative "
              f"change of Theta over the last 50 strain units {change:.1e}; homogeneity: max "
              f"relative spread over a block's cells {spread:.1e}")
     pts = pts_mod.PointSet(phi_all, *(np.zeros_like(phi_all),) * 8, tags)
-    o = _finish(title, results, errs, pts, out, f"steady-shear-{family}", t0,
+    o = _finish(title, results, errs, pts, out, stem, t0,
                 {"steadiness": change, "homogeneity": spread, "seconds": seconds})
     return o

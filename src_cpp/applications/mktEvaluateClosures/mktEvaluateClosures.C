@@ -44,8 +44,10 @@ Description
         pressure, viscosity and conductivity models are taken from the state
         table, so that each sub-model is checked on its own;
       - (plug-in builds only) the per-cell closures of the Chialvo &
-        Sundaresan RAS model, through ChialvoSundaresanClosures.H with the
-        constants read by the library's ChialvoSundaresanCoeffs class;
+        Sundaresan RAS model, through ChialvoSundaresanClosures.H (its entry
+        point evaluateCell, with the shearCorrection of the set's
+        ChialvoSundaresanCoeffs) with the constants read by the library's
+        ChialvoSundaresanCoeffs class, and the shear weight w (shearWeight);
       - with -ras: the RAS model itself. The case's two-phase system is
         constructed (its particle phase carries the RAS model of
         constant/turbulenceProperties.<phase>), the particle turbulence is
@@ -649,7 +651,7 @@ int main(int argc, char *argv[])
                     "p", "pPrime", "tau_s", "tau_inertial", "tau",
                     "nuInertial", "nuYield", "lambda", "kappa", "deltaGamma",
                     "gammaCoeff", "Gamma", "Jvis", "eeff", "psi", "phic",
-                    "etas"
+                    "etas", "shearWeight"
                 };
                 const label nq = sizeof(names)/sizeof(names[0]);
                 List<scalarField*> cols(nq);
@@ -662,8 +664,12 @@ int main(int argc, char *argv[])
                 {
                     const scalar rho = rhoCol[i];
                     const scalar d = dCol[i];
-                    const Static s = evaluateStatic(c, alpha[i]);
-                    const Local l = evaluate(c, s, Theta[i], gammaDot[i], d);
+                    // the entry point of the RAS model for a cell state
+                    // (with the shearCorrection of ChialvoSundaresanCoeffs)
+                    const Cell cell =
+                        evaluateCell(c, alpha[i], Theta[i], gammaDot[i], d);
+                    const Static& s = cell.s;
+                    const Local& l = cell.l;
                     const scalar v[] =
                     {
                         s.phi, s.g0, s.g0prime, s.H, s.dHdphi, s.J, s.Kp,
@@ -679,7 +685,7 @@ int main(int argc, char *argv[])
                         rho*l.GammaCoeff,
                         rho*l.GammaCoeff*std::max(Theta[i], 0.0),
                         rho*l.JvisByRho,
-                        c.eeff, c.psi, c.phic, c.etas
+                        c.eeff, c.psi, c.phic, c.etas, cell.w
                     };
                     for (label q = 0; q < nq; ++q)
                     {

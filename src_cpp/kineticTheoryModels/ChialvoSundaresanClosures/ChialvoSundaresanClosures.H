@@ -67,6 +67,21 @@ Description
         K' = 0, Gamma = 0 and finite deltaGamma;
       - psi(mu = 0) = 1 and K/K'(f = 0) = 1 exactly.
 
+    Beyond the paper: shearCorrection shearRatio (docs/model.md, "Unsheared
+    states: shearCorrection shearRatio (beyond the paper)"). Table I was
+    calibrated in steady simple shear only; with this option the
+    shear-induced parts of Table I are weighted by the shear ratio
+    r = gammaDot d/sqrt(T/M) (M of Eq. 30 with the g0 of Eq. 31), with
+    w = 1 - (1 - min(r, 1)^2)^2:
+      - g0 = gT + w (g0_Eq31 - gT), g0' likewise (w held fixed), gT Torquato's
+        g0 of Eq. (12) with phif = 0.49 and phic(mu); H, dH/dphi, J, K', K'M,
+        beta, M recomputed with this g0;
+      - chi of Eq. (41) with gammaDot d -> max(gammaDot d, sqrt(T/M));
+      - deltaGamma = 1 + w (deltaGamma_Eq51 - 1).
+    Exactly Table I wherever r >= 1 (w = 1; steady simple shear has r = 1).
+    Every caller evaluates a cell state through evaluateCell (or its static
+    half evaluateCellStatic), which applies the option of the Constants.
+
 SourceFiles
     (header only)
 
@@ -90,6 +105,27 @@ static const double vSmall = 1.0e-300;
 
 static const double pi = 3.14159265358979323846;
 static const double sqrtPi = std::sqrt(pi);
+
+
+// * * * * * * * * * * * * * * Shear correction  * * * * * * * * * * * * * //
+
+//- The values of the keyword shearCorrection (beyond the paper,
+//  docs/model.md "Unsheared states: shearCorrection shearRatio (beyond the
+//  paper)"): Table I as printed, or its shear-induced parts weighted by the
+//  shear ratio
+enum class ShearCorrection
+{
+    none,           //!< Table I as printed
+    shearRatio      //!< weighted by w(r), r = gammaDot d/sqrt(T/M)
+};
+
+//- The default of shearCorrection: the ONE place where it is defined (the
+//  Constants below and the keyword reader of ChialvoSundaresanCoeffs use it)
+constexpr ShearCorrection shearCorrectionDefault = ShearCorrection::none;
+
+//- phif of Torquato's g0, Eq. (12): the unsheared limit of g0 under
+//  shearCorrection shearRatio (PHIF_TORQUATO of python/mkt/model.py)
+constexpr double phifTorquato = 0.49;
 
 
 // * * * * * * * * * * * * * * * Constants  * * * * * * * * * * * * * * * * //
@@ -127,6 +163,9 @@ struct Constants
 
     //- Conductivity correction deltaLambda = deltaTau (else 1)
     bool deltaLambdaTau = false;
+
+    //- The shear correction (beyond the paper; docs/model.md)
+    ShearCorrection shearCorrection = shearCorrectionDefault;
 
     // Derived by derive()
 
@@ -437,13 +476,12 @@ struct Static
     double beta;
 };
 
-//- Evaluate the state-independent closures at phi (raw cell value)
-inline Static evaluateStatic(const Constants& c, double phiRaw)
+//- The closures built on g0 at the effective volume fraction phi for a given
+//  g0, g0' (those of Eq. 31, or the blend of shearCorrection shearRatio)
+inline Static staticFromRadial(const Constants& c, double phi, const Radial& r)
 {
     Static s;
-    s.phi = phiEff(phiRaw, c.phiMin);
-    const Radial r =
-        g0ChialvoSundaresan(s.phi, c.phic, c.alpha2, c.deltaPhiReg);
+    s.phi = phi;
     s.g0 = r.g0;
     s.g0prime = r.g0prime;
     s.H = H(s.phi, c.e, s.g0);
@@ -458,6 +496,22 @@ inline Static evaluateStatic(const Constants& c, double phiRaw)
     const double h = 1.0 + 2.0*(1.0 + c.e)*s.phi*s.g0;
     s.beta = c.psi*s.J*std::sqrt(c.KoverKp*s.phi/h);
     return s;
+}
+
+//- Evaluate the state-independent closures of Table I (g0 of Eq. 31) at phi
+//  (raw cell value). For a cell state use evaluateCell/evaluateCellStatic,
+//  which apply the shear correction; this is Table I whatever the option
+//  (e.g. for the steady-shear temperature T = M (gammaDot d)^2)
+inline Static evaluateStatic(const Constants& c, double phiRaw)
+{
+    const double phi = phiEff(phiRaw, c.phiMin);
+    return
+        staticFromRadial
+        (
+            c,
+            phi,
+            g0ChialvoSundaresan(phi, c.phic, c.alpha2, c.deltaPhiReg)
+        );
 }
 
 //- M = max(J/K', Mdense), Eq. (30); the steady shear temperature is
@@ -515,14 +569,18 @@ struct Local
     double JvisByRho;
 };
 
-//- Evaluate the closures in the state (T, gammaDot) with diameter d
-inline Local evaluate
+//- Evaluate the closures in the state (T, gammaDot) with diameter d, with
+//  gdChi the gammaDot d entering chi of Eq. (41) and w the weight of
+//  deltaGamma - 1 (gdChi = gammaDot d, w = 1: Table I)
+inline Local evaluateLocal
 (
     const Constants& c,
     const Static& s,
     double T,
     double gammaDot,
-    double d
+    double d,
+    double gdChi,
+    double w
 )
 {
     Local l;
@@ -536,7 +594,7 @@ inline Local evaluate
     const double n = c.chiExponent;
 
     const double y = powN(c.I0*s.phi*sqrtHT, n);
-    const double x = powN(gd, n);
+    const double x = powN(gdChi, n);
     l.chi = x/std::max(y + x, vSmall);
     l.Iprime = gd/std::max(phiSqrtHT, vSmall);
     l.B = c.alpha + (s.beta - c.alpha)*l.chi;
@@ -554,10 +612,145 @@ inline Local evaluate
         kappaByRho(s.phi, c.e, s.g0, d, sqrtT)
        *(c.deltaLambdaTau ? l.deltaTau : 1.0);
     l.deltaGamma = l.B*std::sqrt(s.H)/(s.phi*s.KpM);
+    if (w < 1)
+    {
+        // shearCorrection shearRatio: 1 + w (deltaGamma - 1), in the
+        // operation order of python/mkt/model.py
+        l.deltaGamma = l.deltaGamma - (1.0 - w)*(l.deltaGamma - 1.0);
+    }
     l.GammaCoeff = (1.0/d)*s.Kp*l.deltaGamma*sqrtT;
     l.JvisByRho = l.tauInertialByRho*gammaDot;
 
     return l;
+}
+
+//- Evaluate the closures of Table I in the state (T, gammaDot) with
+//  diameter d for the static state s (no shear correction)
+inline Local evaluate
+(
+    const Constants& c,
+    const Static& s,
+    double T,
+    double gammaDot,
+    double d
+)
+{
+    return
+        evaluateLocal
+        (
+            c, s, T, gammaDot, d, std::max(gammaDot, 0.0)*d, 1.0
+        );
+}
+
+
+// * * * * * * * * * * * * * The state of one cell  * * * * * * * * * * * * //
+
+//- The (possibly blended) static state of a cell and the shear weight
+struct CellStatic
+{
+    //- The static closures (Table I, or with the blended g0)
+    Static s;
+
+    //- The shear weight w(r) (1 for shearCorrection none)
+    double w;
+
+    //- The gammaDot d entering chi, Eq. (41): gammaDot d, or
+    //  max(gammaDot d, sqrt(T/M)) with shearCorrection shearRatio
+    double gdChi;
+};
+
+//- The static closures of a cell state (phi raw, T, gammaDot, d) with the
+//  shear correction of c; the order of operations is that of
+//  python/mkt/model.py (source_terms, _shear_ratio_weight), so that C++ and
+//  NumPy agree to round-off. shearRatio is beyond the paper (docs/model.md,
+//  "Unsheared states: shearCorrection shearRatio (beyond the paper)").
+inline CellStatic evaluateCellStatic
+(
+    const Constants& c,
+    double phiRaw,
+    double T,
+    double gammaDot,
+    double d
+)
+{
+    T = std::max(T, 0.0);
+    gammaDot = std::max(gammaDot, 0.0);
+
+    CellStatic cs;
+    cs.s = evaluateStatic(c, phiRaw);
+    const double gdd = gammaDot*d;
+    cs.w = 1.0;
+    cs.gdChi = gdd;
+
+    if (c.shearCorrection == ShearCorrection::shearRatio)
+    {
+        // The steady-shear gammaDot d of the local (phi, T): sqrt(T/M), M of
+        // Eq. (30) with the g0 of Eq. (31) (Table I's steady state); 0 where
+        // M is infinite (K' = 0: e = 1, mu = 0) or T = 0, so that r = inf
+        // (w = 1) there, also at gammaDot = 0 (a cold static packing)
+        const double gddSS =
+            (cs.s.Kp > 0)
+          ? std::sqrt(T/std::max(cs.s.J/cs.s.Kp, cs.s.Mdense))
+          : 0.0;
+
+        // w = 1 - (1 - min(r, 1)^2)^2, r = gdd/gddSS
+        double q = 1.0;
+        if (!(gdd >= gddSS))
+        {
+            const double r = gdd/gddSS;
+            q = r*r;
+        }
+        cs.w = 1.0 - (1.0 - q)*(1.0 - q);
+        cs.gdChi = std::max(gdd, gddSS);
+
+        if (cs.w < 1)
+        {
+            // g0 = gT + w (g0 - gT) as g0 - (1 - w)(g0 - gT): exactly Eq. (31)
+            // where w = 1
+            const Radial t =
+                g0Torquato(cs.s.phi, c.phic, phifTorquato, c.deltaPhiReg);
+            const double v = 1.0 - cs.w;
+            Radial b;
+            b.g0 = cs.s.g0 - v*(cs.s.g0 - t.g0);
+            b.g0prime = cs.s.g0prime - v*(cs.s.g0prime - t.g0prime);
+            cs.s = staticFromRadial(c, cs.s.phi, b);
+        }
+    }
+
+    return cs;
+}
+
+//- The closures of a cell state: the static state and the local closures
+struct Cell
+{
+    //- The static closures (Table I, or with the blended g0)
+    Static s;
+
+    //- The state-dependent closures
+    Local l;
+
+    //- The shear weight w(r) (1 for shearCorrection none)
+    double w;
+};
+
+//- THE entry point for a cell state (phi raw, T, gammaDot, d): the
+//  (possibly blended) static state and the local closures, with the shear
+//  correction of c (Table I for shearCorrection none)
+inline Cell evaluateCell
+(
+    const Constants& c,
+    double phiRaw,
+    double T,
+    double gammaDot,
+    double d
+)
+{
+    const CellStatic cs = evaluateCellStatic(c, phiRaw, T, gammaDot, d);
+    Cell cell;
+    cell.s = cs.s;
+    cell.l = evaluateLocal(c, cs.s, T, gammaDot, d, cs.gdChi, cs.w);
+    cell.w = cs.w;
+    return cell;
 }
 
 

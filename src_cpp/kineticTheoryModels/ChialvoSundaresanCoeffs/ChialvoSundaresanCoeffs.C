@@ -59,6 +59,17 @@ conductivityCorrectionNames
 });
 
 
+const Foam::Enum
+<
+    Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::shearCorrectionType
+>
+Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::shearCorrectionNames
+({
+    {shearCorrectionType::none, "none"},
+    {shearCorrectionType::shearRatio, "shearRatio"}
+});
+
+
 namespace
 {
     // Table II of the paper
@@ -252,6 +263,17 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
             muExtrapolationType::error
         );
 
+    // Beyond the paper: the correction of Table I in unsheared states
+    // (docs/model.md); the default is defined in ChialvoSundaresanClosures.H
+    c.shearCorrection =
+        mkt::getEnumOrDefault
+        (
+            dict,
+            "shearCorrection",
+            shearCorrectionNames,
+            ChialvoSundaresanClosures::shearCorrectionDefault
+        );
+
     // Friction coefficient
     c.mu =
         mkt::getScalar
@@ -360,6 +382,9 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::write
         << ", phiMin " << c.phiMin
         << ", gammaDotMin " << c.gammaDotMin
         << ", muExtrapolation " << muExtrapolationNames[muExtrapolation_]
+        << nl
+        << "    shearCorrection "
+        << shearCorrectionNames[c.shearCorrection]
         << endl;
 }
 

@@ -53,8 +53,17 @@ Description
         phiMin       | floor of phi, (0, 0.01]              | no | 1e-6
         gammaDotMin  | floor of gammaDot in nuYield [1/s]   | no | 1e-6
         muExtrapolation | error | clamp                     | no | error
+        shearCorrection | none | shearRatio (beyond the paper) | no | none
     \endtable
     (*) inside stock kineticTheory, e is read from kineticTheoryCoeffs.
+
+    shearCorrection (beyond the paper; docs/model.md, "Unsheared states:
+    shearCorrection shearRatio (beyond the paper)"; docs/cpp.md): none is
+    Table I as printed; shearRatio weights the shear-induced parts of Table I
+    (the alpha2 term of g0, deltaGamma - 1, the quasi-static chi) by the
+    shear ratio r = gammaDot d/sqrt(T/M), exactly Table I wherever r >= 1.
+    Its default is ChialvoSundaresanClosures::shearCorrectionDefault
+    (ChialvoSundaresanClosures.H), the one place where it is defined.
 
     Between the nodes of Table II, phic(mu) and etas(mu) are interpolated
     linearly in mu (the rule of docs/model.md and of python/mkt/params.py).
@@ -112,6 +121,12 @@ public:
 
     //- The names of conductivityCorrectionType
     static const Enum<conductivityCorrectionType> conductivityCorrectionNames;
+
+    //- The shear correction (keyword shearCorrection; beyond the paper)
+    typedef ChialvoSundaresanClosures::ShearCorrection shearCorrectionType;
+
+    //- The names of shearCorrectionType
+    static const Enum<shearCorrectionType> shearCorrectionNames;
 
 
 private:
@@ -203,6 +218,12 @@ public:
                 constants_.deltaLambdaTau
               ? conductivityCorrectionType::deltaTau
               : conductivityCorrectionType::none;
+        }
+
+        //- The shear correction (keyword shearCorrection)
+        shearCorrectionType shearCorrection() const
+        {
+            return constants_.shearCorrection;
         }
 
         //- Write the constants in dictionary form

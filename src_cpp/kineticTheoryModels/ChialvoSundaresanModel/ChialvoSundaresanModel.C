@@ -237,21 +237,31 @@ Foam::RASModels::ChialvoSundaresanModel::rhoH() const
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
 
-    // w rho_s H(phi): the phase's share of the solids' kinetic pressure
+    // w rho_s H(phi): the phase's share of the solids' kinetic pressure;
+    // H of the cell state (with shearCorrection shearRatio it depends on
+    // Theta and on gammaDot, that of the last correct())
     const volScalarField phiS(solidsFraction(alpha_));
     const volScalarField w(share(alpha_, phiS));
+    tmp<volScalarField> tda(phase_.d());
 
     return mkt::fieldMap
     (
         IOobject::groupName("rhoH", phase_.name()),
         dimDensity,
-        [&c](const scalar a, const scalar wi, const scalar rho)
+        [&c]
+        (
+            const scalar a, const scalar wi, const scalar rho, const scalar T,
+            const scalar gd, const scalar d
+        )
         {
-            return rho*wi*evaluateStatic(c, max(a, 0.0)).H;
+            return rho*wi*evaluateCellStatic(c, max(a, 0.0), T, gd, d).s.H;
         },
         phiS,
         w,
-        rho_
+        rho_,
+        Theta_,
+        gammaDot_,
+        tda()
     );
 }
 
@@ -296,8 +306,11 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
             scalar& nuYield, scalar& psC, scalar& GammaC
         )
         {
-            const Static s = evaluateStatic(c, a);
-            const Local l = evaluate(c, s, T, gd, d);
+            // The one entry point for a cell state (Table I, or with the
+            // shear correction of the constants)
+            const Cell cell = evaluateCell(c, a, T, gd, d);
+            const Static& s = cell.s;
+            const Local& l = cell.l;
 
             // The phase's share wi = alpha/phi of the solids' closures
             // (wi = 1 with two phases; N phases: docs/cpp.md)
@@ -585,27 +598,35 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
     using namespace ChialvoSundaresanClosures;
     const Constants& c = coeffs_.constants();
 
-    // pPrime = rho_s Theta dH/dphi (exact derivative, g0' of Eq. 31); with
-    // N granular phases at the summed fraction phi and without the share,
-    // so that sum_k pPrime_k grad(alpha_k) = pPrime grad(phi) for phases of
-    // one material at one Theta (docs/cpp.md)
+    // pPrime = rho_s Theta dH/dphi (exact derivative, g0' of Eq. 31, or of
+    // the blended g0 with shearCorrection shearRatio at the cell's Theta and
+    // gammaDot, that of the last correct()); with N granular phases at the
+    // summed fraction phi and without the share, so that
+    // sum_k pPrime_k grad(alpha_k) = pPrime grad(phi) for phases of one
+    // material at one Theta (docs/cpp.md)
     const volScalarField phiS(solidsFraction(alpha_));
+    tmp<volScalarField> tda(phase_.d());
     tmp<volScalarField> tpPrime
     (
         mkt::fieldMap
         (
             IOobject::groupName("pPrime", phase_.name()),
             dimPressure,
-            [&c](const scalar a, const scalar T, const scalar rho)
+            [&c]
+            (
+                const scalar a, const scalar T, const scalar rho,
+                const scalar gd, const scalar d
+            )
             {
-                const scalar phi = phiEff(a, c.phiMin);
-                const Radial g =
-                    g0ChialvoSundaresan(phi, c.phic, c.alpha2, c.deltaPhiReg);
-                return rho*max(T, 0.0)*dHdphi(phi, c.e, g.g0, g.g0prime);
+                return
+                    rho*max(T, 0.0)
+                   *evaluateCellStatic(c, a, T, gd, d).s.dHdphi;
             },
             phiS,
             Theta_,
-            rho_
+            rho_,
+            gammaDot_,
+            tda()
         )
     );
     volScalarField& pPrime = tpPrime.ref();
@@ -811,7 +832,8 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
     else
     {
         // Equilibrium: the steady simple shear temperature T = M (gammaDot d)^2,
-        // Eqs. (29), (30)
+        // Eqs. (29), (30), with Table I's M whatever shearCorrection (the
+        // steady state has r = 1, where the correction is Table I)
         using namespace ChialvoSundaresanClosures;
         const Constants& c = coeffs_.constants();
         const volScalarField& gammaDot = gammaDot_;

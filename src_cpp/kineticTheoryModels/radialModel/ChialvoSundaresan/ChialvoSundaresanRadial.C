@@ -25,6 +25,7 @@ License
 
 #include "ChialvoSundaresanRadial.H"
 #include "mktFamily.H"
+#include "mktKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -58,8 +59,44 @@ Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::ChialvoSundaresan
     mkt::radialModel(dict),
     coeffs_(dict.subDict(typeName + "Coeffs"), dict)
 {
+    checkShearCorrection();
     Info<< "    ChialvoSundaresan radial model (" MKT_FAMILY_NAME "):" << nl;
     coeffs_.write(Info);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::
+checkShearCorrection() const
+{
+    // The stock radialModel interface (g0(alpha, alphaMinFriction, alphaMax))
+    // sees neither Theta nor gammaDot, so the shear ratio of shearCorrection
+    // shearRatio cannot be formed here: this sub-model is g0 of Eq. (31)
+    // always, and an explicit shearRatio is refused rather than ignored
+    const dictionary& coeffsDict = dict_.subDict(typeName + "Coeffs");
+    if
+    (
+        coeffsDict.found("shearCorrection", keyType::LITERAL)
+     && coeffs_.shearCorrection()
+     != ChialvoSundaresanCoeffs::shearCorrectionType::none
+    )
+    {
+        mkt::fatalKeyword
+        (
+            coeffsDict,
+            "shearCorrection",
+            "shearCorrection "
+          + ChialvoSundaresanCoeffs::shearCorrectionNames
+            [
+                coeffs_.shearCorrection()
+            ]
+          + " needs Theta and gammaDot of the cell, which the radial model"
+            " interface of stock kineticTheory does not see; valid here:"
+            " (none) (g0 of Eq. (31)); use the RAS model ChialvoSundaresan"
+            " for (none shearRatio)"
+        );
+    }
 }
 
 
@@ -85,6 +122,7 @@ Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::radial
 bool Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::read()
 {
     coeffs_.read(dict_.subDict(typeName + "Coeffs"), dict_);
+    checkShearCorrection();
     return true;
 }
 

@@ -41,6 +41,13 @@ Description
     phi is floored at phiMin. The kinetic theory's alphaMax and
     alphaMinFriction are not used.
 
+    shearCorrection (beyond the paper, docs/model.md): the stock radialModel
+    interface sees neither Theta nor gammaDot, so the shear ratio cannot be
+    formed: this sub-model is g0 of Eq. (31) whatever the default of the
+    option, and an explicit "shearCorrection shearRatio" in its
+    ChialvoSundaresanCoeffs is refused (FatalIOError naming the keyword);
+    the option acts in the RAS model ChialvoSundaresan (docs/cpp.md).
+
     Reference:
     \verbatim
         Chialvo, S., Sundaresan, S. (2013).
@@ -92,6 +99,12 @@ class ChialvoSundaresan
 
         //- The model constants (mu, Table II, regularisation)
         ChialvoSundaresanCoeffs coeffs_;
+
+
+    // Private Member Functions
+
+        //- Refuse an explicit shearCorrection other than none
+        void checkShearCorrection() const;
 
 
 public:
