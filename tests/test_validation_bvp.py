@@ -188,7 +188,14 @@ def test_couette_records_read_dem(tmp_path):
         for q in ("T_core", "p_core", "tau_core", "tau_over_p_core", "phi_core", "gamma_dot_core"):
             assert abs(by[(v, q)].rel_error) < 1e-6, (v, q)
         assert abs(by[(f"{v}-local", "T_core")].rel_error) < 1e-6
+        # DEM walls (slip velocity, wall T) of a homogeneous gap: the BVP gives it back
+        for q in ("T_core", "phi_core", "gamma_dot_core", "tau_over_p_core"):
+            assert abs(by[(f"{v}-demwalls", q)].rel_error) < 1e-5, (v, q)
+        assert by[(f"{v}-demwalls", "shear_ratio_min")].prediction == pytest.approx(1.0, abs=1e-5)
     assert {"shearRatio", "refit-shearRatio"} <= set(couette.MODELS)
+    w = couette.dem_walls(res)
+    assert (w["z_a"], w["z_b"], w["U"]) == (1.5, 18.5, pytest.approx(8.5))
+    assert w["Theta_wall"] == pytest.approx(T) and w["phi_mean"] == pytest.approx(0.4)
     prof["T"]["mean"] = [1.1 * T] * len(z)
     (tmp_path / "a.json").write_text(json.dumps(res))
     recs = couette.records(couette.load_dem(tmp_path), models=("paper",))

@@ -48,6 +48,7 @@ Units SI: z, h, d m; u, U m/s; Θ m²/s²; p, τ Pa; q W/m²; φ dimensionless.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from dataclasses import dataclass, field, replace
@@ -222,13 +223,13 @@ def _H(mat: Material, phi: Array, T: Array | None = None,
 
 
 def phi_from_p(mat: Material, p: ArrayLike, T: ArrayLike,
-               gamma_dot: ArrayLike | None = None) -> Array:
+               gamma_dot: ArrayLike | None = None, *, iterations: int = 60) -> Array:
     """Solids fraction with ρs H(φ) Θ = p (H increasing in φ), by bisection.
 
     The modified model's regularised H is defined on [0, 1]; stock (CS g0) on [0, 1).
     With ``shearCorrection shearRatio`` H depends on γ̇ through r, so ``gamma_dot``
     (1/s) is required there. Raises :class:`NoSolution` where p/(ρs Θ) is above H at
-    the upper end.
+    the upper end. ``iterations`` bisection steps (60: φ to ~1e-18).
     """
     target = np.asarray(p, dtype=float) / (mat.rho_s * np.asarray(T, dtype=float))
     target = np.atleast_1d(target)
@@ -244,7 +245,7 @@ def phi_from_p(mat: Material, p: ArrayLike, T: ArrayLike,
     if np.any(target > _H(mat, hi, *args)):
         raise NoSolution(f"p/(rho_s Theta) = {float(np.max(target))!r} is above H(phi = "
                          f"{hi[0]}): no solids fraction carries that pressure")
-    for _ in range(60):
+    for _ in range(iterations):
         mid = 0.5 * (lo + hi)
         up = _H(mat, mid, *args) > target
         hi = np.where(up, mid, hi)
@@ -359,28 +360,32 @@ def _gamma_dot_sheared(mat: Material, phi: Array, T: Array, tau: Array) -> Array
 
 
 def phi_gamma_dot_from_p_tau(mat: Material, p: ArrayLike, T: ArrayLike, tau: ArrayLike,
-                             *, tol: float = 1e-13, max_iter: int = 200
+                             *, tol: float = 1e-13, max_iter: int = 200,
+                             start: tuple[Array, Array] | None = None
                              ) -> tuple[Array, Array]:
     """(φ, γ̇) with p(φ, Θ, γ̇) = p and τ(φ, Θ, γ̇) = τ.
 
     Table I: φ from p alone (:func:`phi_from_p`), then γ̇ (:func:`gamma_dot_from_tau`).
     ``shearCorrection shearRatio``: p depends on γ̇ (g0 through r), so the pair is
-    solved together: Newton on (ln p, ln τ) per node from Table I's (φ, γ̇) (which is the
-    answer where r ≥ 1), and for any node Newton does not settle the two monotone
+    solved together: Newton on (ln p, ln τ) per node from Table I's φ and the
+    steady-shear γ̇ of that φ, and for any node Newton does not settle the two monotone
     inversions alternate (φ from p at fixed γ̇, γ̇ from τ at fixed φ) until φ changes by
-    < ``tol`` and γ̇ by < ``tol`` relative.
+    < ``tol`` and γ̇ by < ``tol`` relative. ``start``: a (φ, γ̇) first guess of the
+    same shape (e.g. the previous call's answer at nearby states); the answer does not
+    depend on it beyond ``tol``.
     """
     p, T, tau = (np.atleast_1d(x) for x in np.broadcast_arrays(
         np.asarray(p, dtype=float), np.asarray(T, dtype=float), np.asarray(tau, dtype=float)))
     if not mat.sheared:
         phi = phi_from_p(mat, p, T)
         return phi, gamma_dot_from_tau(mat, phi, T, tau)
-    base = mat.table_I
-    phi = phi_from_p(base, p, T)
-    try:
-        gd = gamma_dot_from_tau(base, phi, T, tau)
-    except NoSolution:
-        gd = _gamma_dot_sheared(mat, phi, T, tau)
+    if start is not None and np.shape(start[0]) == p.shape:
+        phi, gd = np.array(start[0], dtype=float), np.array(start[1], dtype=float)
+    else:
+        # Table I's φ from p and the steady-shear γ̇ = √(Θ/M)/d (r = 1) of that φ
+        phi = phi_from_p(mat.table_I, p, T, iterations=30)     # to ~1e-9: a start only
+        gd = np.sqrt(T / model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s,
+                                            mat.params).M) / mat.d
     phi, gd, ok = _newton_p_tau(mat, p, T, tau, phi, gd, tol)
     if np.all(ok):
         return phi, gd
@@ -549,7 +554,7 @@ def _check_phi_mean(mat: Material, phi_mean: float) -> None:
 def couette(mat: Material, h: float, U: float, phi_mean: float,
             Theta_wall: float | None = None, *, balance: Literal["p", "phi"] = "p",
             acceleration: float = 0.0, n: int = 101, tol: float = 1e-9,
-            max_nodes: int = 20000) -> Profile:
+            max_nodes: int = 20000, table_I: Profile | None = None) -> Profile:
     """Plane Couette flow between walls at z = 0 (−U) and z = h (+U).
 
     ``acceleration`` a (m/s²): a body force ρs φ a along +x on the particles (the
@@ -561,6 +566,9 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
     at both walls. ``balance``: 'p' (p uniform, the full pressure gradient) or 'phi'
     (φ uniform: the solver's pPrime ∇φ balance without ρs H ∇Θ).
     The closure of the solids inventory: (1/h)∫φ dz = φ̄.
+    ``shearCorrection shearRatio`` variants start from the Table I twin's solution of
+    the same problem (``table_I``, if already solved with the same arguments — the
+    caller's responsibility —, otherwise solved here).
     """
     h, U = _positive("h", h), _positive("U", U)
     _check_phi_mean(mat, phi_mean)
@@ -575,6 +583,7 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
     k0 = float(hom.kappa[0])
     q0 = k0 * T0 / h            # flux scale
     s = np.linspace(0.0, 1.0, n)
+    last: dict = {}             # shearRatio: the previous inversion per mesh size (a start)
 
     def fields(s, y, par):
         T = np.maximum(y[1], 1e-12) * T0
@@ -582,7 +591,10 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
         content = phi_mean * h * (y[3] if balance == "p" else s)
         tau = par[-1] * tau0 - mat.rho_s * acceleration * content
         if balance == "p":
-            phi, gd = phi_gamma_dot_from_p_tau(mat, par[0] * P0, T, tau)
+            phi, gd = phi_gamma_dot_from_p_tau(mat, par[0] * P0, T, tau,
+                                               start=last.get(np.shape(T)))
+            if mat.sheared:
+                last[np.shape(T)] = (phi, gd)
         else:
             phi = np.full_like(T, phi_mean)
             gd = gamma_dot_from_tau(mat, phi, T, tau)
@@ -624,8 +636,9 @@ def couette(mat: Material, h: float, U: float, phi_mean: float,
     if mat.sheared:
         # continuation from Table I's solution (same scales: the homogeneous state is
         # the same, r = 1 there)
-        ref = couette(mat.table_I, h, U, phi_mean, Theta_wall, balance=balance,
-                      acceleration=acceleration, n=n, tol=tol, max_nodes=max_nodes)
+        ref = table_I or couette(mat.table_I, h, U, phi_mean, Theta_wall, balance=balance,
+                                 acceleration=acceleration, n=n, tol=tol,
+                                 max_nodes=max_nodes)
         s = ref.z / h
         y0 = [ref.u / U, ref.Theta / T0, ref.q / q0]
         par0 = [ref.tau[0] / tau0]
@@ -674,9 +687,15 @@ def phi_theta(mat: Material, theta_deg: float) -> float | None:
     """The uniform solids fraction of steady chute flow at angle θ: η_ss(φ) = tanθ.
 
     The densest root (η_ss(φ) is not monotone for the modified model); None if tanθ
-    is outside the range of η_ss on (0, φc): no steady uniform flow.
+    is outside the range of η_ss on (0, φc): no steady uniform flow. Cached per
+    (material, θ) (the material is immutable).
     """
     _angle(theta_deg)
+    return _phi_theta(mat, float(theta_deg))
+
+
+@functools.lru_cache(maxsize=4096)
+def _phi_theta(mat: Material, theta_deg: float) -> float | None:
     t = math.tan(math.radians(theta_deg))
     top = mat.phic - 0.5 * mat.params.deltaPhiReg if mat.variant != "stock" else 0.6399
     grid = np.linspace(0.02, top, 2000)
@@ -697,6 +716,7 @@ def phi_theta(mat: Material, theta_deg: float) -> float | None:
     return 0.5 * (a + b)
 
 
+@functools.lru_cache(maxsize=256)
 def theta_stop(mat: Material) -> float:
     """Angle (degrees) below which the local model has no steady uniform chute flow.
 
@@ -779,12 +799,15 @@ def chute(mat: Material, h: float, theta_deg: float, g: float = 9.81, *,
     mt = p_top / (mat.rho_s * g * c)
     M0 = mt + ph0 * h
     s = guess.z / h
+    last: dict = {}             # shearRatio: the previous inversion per mesh size (a start)
 
     def fields(y):
         T = np.maximum(y[1], 1e-12) * T0
         m = np.maximum(y[3], 1e-12) * M0
         p = mat.rho_s * g * c * m
-        phi, gd = phi_gamma_dot_from_p_tau(mat, p, T, p * sn / c)
+        phi, gd = phi_gamma_dot_from_p_tau(mat, p, T, p * sn / c, start=last.get(np.shape(T)))
+        if mat.sheared:
+            last[np.shape(T)] = (phi, gd)
         return T, phi, gd, local(mat, phi, T, gd)
 
     def rhs(s, y):

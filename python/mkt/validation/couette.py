@@ -16,10 +16,20 @@ refit-shearRatio — paper and refit with ``shearCorrection shearRatio``), two w
   DEM shows across the gap (wall slip, layering, the Θ boundary layers) is what
   these walls leave out;
 * ``<variant>-local``: the model's steady shear at the DEM core's own φ and shear
-  rate (what the closure predicts when the walls are taken out of the comparison).
+  rate (what the closure predicts when the walls are taken out of the comparison);
+* ``<variant>-demwalls``: the BVP of the flowing part of the DEM gap (between the
+  centres of the bins next to the rough layers, ±(H/2 − 1) d about the mid-plane)
+  with the DEM's own conditions there: the wall velocities ±U_s (the DEM's slip),
+  Θ fixed to the DEM's T in those bins (mean of both sides) and the DEM's mean φ over
+  that range, balance 'p' (p uniform). The walls' slip and heating come from DEM; the
+  model supplies the bulk (conduction, production, dissipation). Here conduction
+  moves T off the local steady-shear value, so r = γ̇d/√(T/M) ≠ 1 and the shearRatio
+  option can act; the records ``shear_ratio_min`` and ``shear_ratio_core``
+  (prediction only) give r.
 
 Quantities: ``phi_core``, ``gamma_dot_core`` (/γ̄), ``T_core`` ((γ̄d)²), ``p_core``,
-``tau_core`` (ρs(γ̄d)²), ``tau_over_p_core``.
+``tau_core`` (ρs(γ̄d)²), ``tau_over_p_core``; for ``-demwalls`` also ``shear_ratio_min``,
+``shear_ratio_core``.
 
 The OpenFOAM verification (:func:`verify_foam`) runs the 1-D case
 ``python/mkt/validation/cases/couette1D`` (:mod:`mkt.validation.foam1d`) on several
@@ -28,8 +38,10 @@ commits the convergence table to ``cases/couette1D/convergence.json``.
 """
 from __future__ import annotations
 
+import functools
 import json
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -95,9 +107,56 @@ def _state(res_or_tuple) -> dict[str, float]:
 
 
 def predict(variant: str, state: dict[str, float]) -> bvp.Profile:
-    """The BVP of the gap in DEM units (d = ρs = 1, U = H/2): no slip, zero Θ flux."""
+    """The gap in DEM units (d = ρs = 1, U = H/2): no slip, zero Θ flux — homogeneous
+    simple shear, in closed form (:func:`bvp.couette_homogeneous`; the BVP reproduces
+    it to 1e-9, tests/test_validation_bvp.py)."""
     m = bvp.material(variant, state["e"], state["mu"], d=1.0, rho_s=1.0)
-    return bvp.couette(m, state["H"], state["H"] / 2.0, state["phi"], tol=1e-8)
+    return bvp.couette_homogeneous(m, state["H"], state["H"] / 2.0, state["phi"])
+
+
+DEMWALL_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+"""Models of the ``-demwalls`` records (the BVP with the DEM's wall slip and wall T)."""
+
+
+def dem_walls(res: dict[str, Any]) -> dict[str, float] | None:
+    """The DEM's conditions at the edges of the flowing gap (module doc): z_a, z_b (d),
+    U (half the velocity difference), Θw (mean T of the two edge bins), φ̄ between them;
+    None when the profile does not have them."""
+    prof = res["profiles"]
+    z = np.array(prof["z"], dtype=float)
+    H = float(res["case"]["H"])
+    zmid = 0.5 * (np.nanmin(z) + np.nanmax(z))
+    sel = np.abs(z - zmid) <= 0.5 * H - 1.0 + 1e-9
+    if sel.sum() < 5 or not all(q in prof for q in ("phi", "T", "ux")):
+        return None
+    phi, T, ux = (flow_data.profile(prof, q)[0][sel] for q in ("phi", "T", "ux"))
+    zs = z[sel]
+    if not (np.all(np.isfinite(phi)) and np.all(np.isfinite(T)) and np.all(np.isfinite(ux))):
+        return None
+    return {"z_a": float(zs[0]), "z_b": float(zs[-1]), "U": 0.5 * float(ux[-1] - ux[0]),
+            "Theta_wall": 0.5 * float(T[0] + T[-1]),
+            "phi_mean": float(np.trapezoid(phi, zs) / (zs[-1] - zs[0]))}
+
+
+def predict_dem_walls(variant: str, state: dict[str, float],
+                      walls: dict[str, float]) -> bvp.Profile:
+    """The BVP between the DEM's flowing-gap edges with the DEM's slip velocity and wall
+    T (DEM units; z measured as in the DEM profile). Cached; read-only."""
+    return _predict_dem_walls(variant, tuple(sorted(state.items())),
+                              tuple(sorted(walls.items())))
+
+
+@functools.lru_cache(maxsize=256)
+def _predict_dem_walls(variant: str, skey: tuple, wkey: tuple) -> bvp.Profile:
+    state, w = dict(skey), dict(wkey)
+    m = bvp.material(variant, state["e"], state["mu"], d=1.0, rho_s=1.0)
+    ref = None
+    if m.sheared:       # continue from the Table I twin's (cached) solution
+        ref = _predict_dem_walls(m.table_I.variant, skey, wkey)
+        ref = replace(ref, z=ref.z - w["z_a"])
+    pr = bvp.couette(m, w["z_b"] - w["z_a"], w["U"], w["phi_mean"],
+                     Theta_wall=w["Theta_wall"], balance="p", tol=1e-5, table_I=ref)
+    return replace(pr, z=pr.z + w["z_a"])
 
 
 def predict_local(variant: str, state: dict[str, float], phi: float,
@@ -135,6 +194,31 @@ def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> 
                 for q, val in loc.items():
                     d, se = core.get(q, (None, None))
                     recs.append(Record.compare(CASE, f"{v}-local", q, st, d, se, val))
+        walls = dem_walls(res)
+        for v in (m for m in models if m in DEMWALL_MODELS) if walls else ():
+            try:
+                pr = predict_dem_walls(v, st, walls)
+            except ValueError as exc:
+                recs.append(Record(CASE, f"{v}-demwalls", "no_solution",
+                                   {**st, "reason": str(exc)[:80]}))
+                continue
+            fr = min(1.0, 0.5 * st["H"] / (walls["z_b"] - walls["z_a"]))  # DEM's core band
+            pred = {"phi_core": pr.core(pr.phi, fr), "gamma_dot_core": pr.core(pr.gamma_dot, fr),
+                    "T_core": pr.core(pr.Theta, fr), "p_core": pr.core(pr.p, fr),
+                    "tau_core": pr.core(pr.tau, fr),
+                    "tau_over_p_core": pr.core(pr.tau / pr.p, fr)}
+            ws = {**st, "Theta_wall": walls["Theta_wall"], "U_wall": walls["U"],
+                  "phi_gap": walls["phi_mean"]}
+            for q, val in pred.items():
+                d, se = core.get(q, (None, None))
+                recs.append(Record.compare(CASE, f"{v}-demwalls", q, ws, d, se, val))
+            if v != "stock":
+                m = bvp.material(v, st["e"], st["mu"], d=1.0, rho_s=1.0)
+                r = bvp.shear_ratio(m, pr.phi, pr.Theta, pr.gamma_dot)
+                recs.append(Record(CASE, f"{v}-demwalls", "shear_ratio_min", ws, None, None,
+                                   float(np.min(r)), None))
+                recs.append(Record(CASE, f"{v}-demwalls", "shear_ratio_core", ws, None, None,
+                                   pr.core(r, fr), None))
     return recs
 
 
@@ -159,6 +243,15 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
         ls = ":" if v.endswith("shearRatio") else "-"   # drawn over their Table I twins
         for a, y in zip(ax, (pr.phi, pr.u, pr.Theta)):
             a.plot(y, pr.z, ls, color=COLOURS[v], label=f"model {v}")
+    walls = dem_walls(res) if res is not None else None
+    for v in ("paper", "shearRatio") if walls else ():
+        try:
+            pr = predict_dem_walls(v, state, walls)
+        except ValueError:
+            continue
+        for a, y in zip(ax, (pr.phi, pr.u, pr.Theta)):
+            a.plot(y, pr.z - z0, "--" if v == "paper" else "-.", color=COLOURS[v], lw=1.6,
+                   label=f"{v}-demwalls (DEM slip, wall T)")
     ax[0].set_xlabel("φ")
     ax[1].set_xlabel("u_x / (γ̄ d)")
     ax[2].set_xlabel("T / (γ̄ d)²")
@@ -357,12 +450,17 @@ def summary(recs: list[Record]) -> str:
     if not dem:
         lines.append("couette: no DEM data (dem_calibration/data/validation/couette has no "
                      "finished result): model curves only")
-    for m in MODELS + tuple(f"{v}-local" for v in MODELS):
+    for m in MODELS + tuple(f"{v}-local" for v in MODELS) + \
+            tuple(f"{v}-demwalls" for v in DEMWALL_MODELS):
         for q in ("T_core", "tau_over_p_core"):
             errs = [r.rel_error for r in dem if r.model == m and r.quantity == q]
             if errs:
                 lines.append(f"couette {m:12s} {q:16s}: rel. error {100 * min(errs):+.1f} % ... "
                              f"{100 * max(errs):+.1f} % over {len(errs)} states")
+        rr = [r.prediction for r in recs if r.model == m and r.quantity == "shear_ratio_min"]
+        if rr:
+            lines.append(f"couette {m:12s} shear ratio r   : min {min(rr):.4f} over "
+                         f"{len(rr)} states (the option acts where r < 1)")
     fo = [r for r in recs if r.model.startswith("openfoam")]
     if fo:
         nmax = max(r.state["N"] for r in fo)
