@@ -22,6 +22,7 @@ names it).
 from __future__ import annotations
 
 import argparse
+import inspect
 import re
 import tempfile
 import time
@@ -30,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import model
 from .. import params as params_mod
 from ..errors import Failed
 from ..fileio import atomic_write_text
@@ -46,9 +48,12 @@ __all__ = ["Outcome", "verify_closures", "verify_stock", "verify_ras", "verify_s
 STOCK_ALPHA_MAX = 0.63
 STOCK_ALPHA_MIN_FRICTION = 0.5
 STOCK_HS_L = 5e-4
-SHEAR_CORRECTION_DEFAULT = "none"
-"""The C++ default of shearCorrection (ChialvoSundaresanClosures::shearCorrectionDefault,
-ChialvoSundaresanClosures.H): the reference of the sets that do not set the keyword."""
+SHEAR_CORRECTION_DEFAULT: str = inspect.signature(
+    model.source_terms).parameters["shearCorrection"].default
+"""The default of shearCorrection of the NumPy reference (``mkt.model.source_terms``):
+the reference of the sets that do not write the keyword, so the C++ default
+(ChialvoSundaresanClosures::shearCorrectionDefault, ChialvoSundaresanClosures.H) must
+be the same or the check fails."""
 
 
 @dataclass
