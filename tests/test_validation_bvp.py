@@ -371,3 +371,36 @@ def test_shear_ratio_chute_hot_base(shear_ratio, paper):
     assert -pr.q[0] == pytest.approx(net, rel=1e-3) and abs(pr.q[-1]) < 1e-9 * abs(pr.q[0])
     r = bvp.shear_ratio(shear_ratio, pr.phi, pr.Theta, pr.gamma_dot)
     assert r[0] < 0.9 and r[0] == r.min()
+
+
+def test_check_tables(tmp_path):
+    """The check tables of docs/validation.md are built from the records: a synthetic
+    Couette DEM file at the paper model's homogeneous state passes for paper and
+    shearRatio; a chute run below theta_stop of refit is 'no steady flow' for refit."""
+    import json
+    from mkt.validation import chute, couette
+    m = bvp.material("paper", E, MU, d=1.0, rho_s=1.0)
+    hom = bvp.couette_homogeneous(m, 20.0, 10.0, 0.4)
+    z = np.arange(0.5, 20.0, 1.0)
+    one = np.ones_like(z)
+    prof = _profile_json(z, phi=0.4 * one, ux=-10.0 + z, T=float(hom.Theta[0]) * one)
+    res = {"kind": "couette", "status": "done", "state": "steady",
+           "case": {"kind": "couette", "H": 20.0, "phi": 0.4, "e": E, "mu": MU}, "profiles": prof}
+    recs = couette.records([res], models=("paper", "shearRatio"))
+    tab = couette.checks_markdown([res], recs)
+    rows = [ln for ln in tab.splitlines() if "| paper |" in ln or "| shearRatio |" in ln]
+    assert len(rows) == 2 and all("✗" not in ln for ln in rows)
+    assert "+0.0 %" in rows[0]
+    loc = bvp.chute_local(m, 10.0, 22.0, g=1.0)
+    zc = np.arange(0.5, 10.0, 1.0)
+    cres = {"kind": "chute", "status": "done", "state": "steady",
+            "case": {"kind": "chute", "theta": 22.0, "h": 10.0, "e": E, "mu": MU},
+            "global": {"u": {"mean": 1.5 * loc.mean_u, "sem": 0.0}},
+            "derived": {"weight_pressure": float(loc.p[0]), "thickness": 10.0},
+            "profiles": _profile_json(zc + 1.0, phi=np.interp(zc, loc.z, loc.phi),
+                                      ux=np.interp(zc, loc.z, loc.u),
+                                      T=np.interp(zc, loc.z, loc.Theta))}
+    ctab = chute.checks_markdown([cres], chute.records([cres], models=("paper", "refit")))
+    assert "-33.3 % ✗" in ctab                    # u 1.5x DEM: the model is 1/1.5 - 1 off
+    assert "| refit | no steady flow ✗" in ctab
+    assert "0 (steady at every depth)" in ctab and "θ < θ_stop = 22.67°" in ctab

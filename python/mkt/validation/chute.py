@@ -312,3 +312,79 @@ def summary(recs: list[Record]) -> str:
             agree = sum(1 for r in fl if r.prediction == r.dem)
             lines.append(f"chute {v:6s}: flow state agrees with DEM in {agree}/{len(fl)} runs")
     return "\n".join(lines) + "\n"
+
+
+CHECK_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+CHECK_PHI, CHECK_U, CHECK_HSTOP = 0.015, 0.15, 0.10
+"""The chute checks where DEM flows steadily (docs/validation.md § 3.2): core φ within
+0.015, ū within 15 %, h_stop(θ) within 10 %."""
+
+
+def h_stop_brackets(results) -> dict[tuple, tuple[float | None, float | None]]:
+    """DEM h_stop per (e, μ, θ): (largest stopped h, smallest flowing h — steady or
+    accelerating), None where the runs do not bracket it."""
+    out: dict[tuple, list] = {}
+    for r in results:
+        s = _state(r)
+        b = out.setdefault((s["e"], s["mu"], s["theta"]), [None, None])
+        if r.get("state") == "stopped":
+            b[0] = s["h"] if b[0] is None else max(b[0], s["h"])
+        elif r.get("state") in ("steady", "accelerating"):
+            b[1] = s["h"] if b[1] is None else min(b[1], s["h"])
+    return {k: (v[0], v[1]) for k, v in out.items()}
+
+
+def model_h_stop(variant: str, e: float, mu: float, theta: float) -> str:
+    """The model's h_stop(θ) in words: the local model has none (module doc)."""
+    ts, tm = theta_range(variant, e, mu)
+    if theta <= ts:
+        return f"∞ (θ < θ_stop = {ts:.2f}°: no steady flow at any depth)"
+    if theta >= tm:
+        return f"none (θ > θ_max = {tm:.2f}°: no steady flow at any depth)"
+    return "0 (steady at every depth)"
+
+
+def checks_markdown(results: list[dict[str, Any]] | None = None,
+                    recs: list[Record] | None = None) -> str:
+    """The chute checks as the markdown tables of docs/validation.md: per DEM run that
+    flows steadily, core φ (difference), ū and T_core (relative) per model; then
+    h_stop(θ) of DEM and of the models at the angles where DEM flows steadily."""
+    results = load_dem() if results is None else results
+    recs = records(results, CHECK_MODELS) if recs is None else recs
+    models = [m for m in CHECK_MODELS if any(r.model == m for r in recs)]
+    by = {(r.model, r.quantity, r.state.get("theta"), r.state["h"], r.state["e"],
+           r.state["mu"]): r for r in recs}
+    lines = ["| DEM run: θ, h/d, e, μ | DEM core φ, ū, T | model | φ − φ_DEM | ū | T_core |",
+             "|---|---|---|---|---|---|"]
+    steady = [r for r in results if r.get("state") == "steady"]
+    for res in steady:
+        s = _state(res)
+        key = (s["theta"], s["h"], s["e"], s["mu"])
+        dv = dem_values(res)
+        first = True
+        for m in models:
+            fl = by.get((m, "flows") + key)
+            head = (f"{s['theta']:g}°, {s['h']:g}, {s['e']:g}, {s['mu']:g}",
+                    f"{dv['phi_core'][0]:.4f}, {dv['u_mean'][0]:.3f} ± {dv['u_mean'][1]:.3f}, "
+                    f"{dv['T_core'][0]:.4f}") if first else ("", "")
+            first = False
+            if fl is None or fl.prediction == 0.0:
+                lines.append(f"| {head[0]} | {head[1]} | {m} | no steady flow ✗ | ✗ | — |")
+                continue
+            ph, u, T = (by[(m, q) + key] for q in ("phi_core", "u_mean", "T_core"))
+            dphi = ph.prediction - ph.dem
+            lines.append(
+                f"| {head[0]} | {head[1]} | {m} | {dphi:+.4f}{'' if abs(dphi) <= CHECK_PHI else ' ✗'} | "
+                f"{100 * u.rel_error:+.1f} %{'' if abs(u.rel_error) <= CHECK_U else ' ✗'} | "
+                f"{100 * T.rel_error:+.0f} % |")
+    lines += ["", "| θ, e, μ | DEM h_stop/d (stopped < h_stop < flowing) | " +
+              " | ".join(models) + " |", "|---|---|" + "---|" * len(models)]
+    br = h_stop_brackets(results)
+    for (e, mu, th) in sorted({(_state(r)["e"], _state(r)["mu"], _state(r)["theta"])
+                               for r in steady}):
+        lo, hi = br.get((e, mu, th), (None, None))
+        dem = (f"{lo:g} < h_stop < {hi:g}" if lo is not None and hi is not None else
+               f"< {hi:g} (no stopped run)" if hi is not None else "—")
+        lines.append(f"| {th:g}°, {e:g}, {mu:g} | {dem} | " +
+                     " | ".join(model_h_stop(m, e, mu, th) for m in models) + " |")
+    return "\n".join(lines) + "\n"

@@ -467,3 +467,49 @@ def summary(recs: list[Record]) -> str:
         worst = max(r.prediction for r in fo if r.state["N"] == nmax)
         lines.append(f"couette OpenFOAM vs BVP on N = {nmax}: max rel. difference {worst:.2e}")
     return "\n".join(lines) + "\n"
+
+
+CHECK_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+CHECK_TOL = 0.15
+"""The Couette check: core T and φ within 15 % of DEM (docs/validation.md § 2.3)."""
+
+
+def checks_markdown(results: list[dict[str, Any]] | None = None,
+                    recs: list[Record] | None = None) -> str:
+    """The Couette check (core T and φ within 15 % of DEM) as the markdown table of
+    docs/validation.md: per DEM state and model, the relative errors of the three
+    predictions (walls = no slip, zero flux; local; demwalls) and r of demwalls."""
+    results = load_dem() if results is None else results
+    recs = records(results, CHECK_MODELS) if recs is None else recs
+    models = [m for m in CHECK_MODELS if any(r.model == m for r in recs)]
+    by = {(r.model, r.quantity, r.state["H"], r.state["phi"], r.state["e"], r.state["mu"]): r
+          for r in recs if "H" in r.state}
+
+    def cell(m, q, key, sign=True):
+        r = by.get((m, q) + key)
+        if r is None or r.rel_error is None:
+            return "—"
+        ok = "" if abs(r.rel_error) <= CHECK_TOL else " ✗"
+        return f"{100 * r.rel_error:+.1f} %{ok}"
+
+    lines = ["| DEM state: H/d, φ̄, e, μ (DEM run) | DEM core φ, γ̇/γ̄, T | model | T walls | "
+             "T local | T demwalls | φ walls | φ demwalls | r demwalls: min, core |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for res in results:
+        st = _state(res)
+        key = (st["H"], st["phi"], st["e"], st["mu"])
+        core = dem_core(res)
+        first = True
+        for m in models:
+            rmin = by.get((f"{m}-demwalls", "shear_ratio_min") + key)
+            rcore = by.get((f"{m}-demwalls", "shear_ratio_core") + key)
+            rr = f"{rmin.prediction:.4f}, {rcore.prediction:.4f}" if rmin and rcore else "—"
+            head = (f"{st['H']:g}, {st['phi']:g}, {st['e']:g}, {st['mu']:g} ({res.get('state')})",
+                    f"{core['phi_core'][0]:.3f}, {core['gamma_dot_core'][0]:.3f}, "
+                    f"{core['T_core'][0]:.4f}") if first else ("", "")
+            first = False
+            lines.append(f"| {head[0]} | {head[1]} | {m} | {cell(m, 'T_core', key)} | "
+                         f"{cell(m + '-local', 'T_core', key)} | "
+                         f"{cell(m + '-demwalls', 'T_core', key)} | {cell(m, 'phi_core', key)} | "
+                         f"{cell(m + '-demwalls', 'phi_core', key)} | {rr} |")
+    return "\n".join(lines) + "\n"
