@@ -388,3 +388,58 @@ def checks_markdown(results: list[dict[str, Any]] | None = None,
         lines.append(f"| {th:g}°, {e:g}, {mu:g} | {dem} | " +
                      " | ".join(model_h_stop(m, e, mu, th) for m in models) + " |")
     return "\n".join(lines) + "\n"
+
+
+def shear_ratio_survey(results: list[dict[str, Any]] | None = None,
+                       lid: float = 1.0) -> list[dict[str, Any]]:
+    """Where the shearRatio option acts in a chute: the BVP (:func:`bvp.chute`) of each
+    flowing DEM run (steady, accelerating or not settled, with profiles) for ``paper``
+    and ``shearRatio``, with Θ at the base fixed to the DEM's T in the first bin above
+    the base plane and a lid of ``lid`` d of the layer's weight (the free surface is
+    singular, module doc), carrying the DEM layer's weight. Not part of the report
+    (~2 s per run). Returns per run: r's minimum and where (z/h), the fraction of the
+    depth with r < 1, and the option's effect on core φ, ū and core T
+    (shearRatio − paper)."""
+    results = load_dem() if results is None else results
+    out = []
+    for res in results:
+        if res.get("state") not in ("steady", "accelerating", "not settled") or \
+                not res.get("profiles"):
+            continue
+        s = _state(res)
+        prof = res["profiles"]
+        z = np.array(prof["z"], dtype=float) - 1.0
+        T, _ = flow_data.profile(prof, "T")
+        ok = np.nonzero((z >= 0.0) & np.isfinite(T))[0]
+        weight = (res.get("derived") or {}).get("weight_pressure")
+        if not ok.size or weight is None:
+            continue
+        Tb = float(T[ok[0]])
+        row: dict[str, Any] = {"state": s, "dem_state": res.get("state"), "Theta_base": Tb}
+        prs = {}
+        for v in ("paper", "shearRatio"):
+            m = bvp.material(v, s["e"], s["mu"], d=1.0, rho_s=1.0)
+            ph = bvp.phi_theta(m, s["theta"])
+            if ph is None:
+                break
+            c = math.cos(math.radians(s["theta"]))
+            h = weight / (ph * c)
+            try:
+                prs[v] = bvp.chute(m, h - lid, s["theta"], g=1.0, p_top=ph * c * lid,
+                                   Theta_base=Tb, tol=1e-5)
+            except ValueError as exc:
+                row[f"{v}_error"] = str(exc)[:80]
+        if len(prs) == 2:
+            a, b = prs["paper"], prs["shearRatio"]
+            m = bvp.material("shearRatio", s["e"], s["mu"], d=1.0, rho_s=1.0)
+            r = bvp.shear_ratio(m, b.phi, b.Theta, b.gamma_dot)
+            k = int(np.argmin(r))
+            row.update({"r_min": float(r[k]), "z_over_h_at_r_min": float(b.z[k] / b.z[-1]),
+                        "depth_fraction_r_below_1": float(np.trapezoid(
+                            (r < 1.0).astype(float), b.z) / (b.z[-1] - b.z[0])),
+                        "d_phi_core": b.core(b.phi) - a.core(a.phi),
+                        "rel_d_u_mean": b.mean_u / a.mean_u - 1.0,
+                        "rel_d_T_core": b.core(b.Theta) / a.core(a.Theta) - 1.0,
+                        "paper_u_mean": a.mean_u, "paper_T_core": a.core(a.Theta)})
+        out.append(row)
+    return out
