@@ -1,0 +1,471 @@
+"""OpenFOAM 1-D inclined chute (twoPhaseEulerFoam) against the BVP :func:`bvp.chute`.
+
+The formulation both solve exactly alike: a layer of depth h on a rough base under a
+heavy rough lid (the lid-loaded chute of :func:`mkt.validation.bvp.chute`).
+
+* Base z = 0: a wall, particles no slip (u = 0), Θ fixed at Θ_base (a bumpy base that
+  sets the granular temperature: the flow is not locally homogeneous, the conduction
+  of Θ matters).
+* Lid z = h: an impermeable wall moving along the slope at U_lid, zero Θ flux. In the
+  BVP the lid carries the normal load p_top and the shear stress p_top tanθ (it rides
+  on the layer); U_lid = u_BVP(h) is the speed at which that lid moves. OpenFOAM has
+  no particle shear-stress boundary condition, so the case prescribes the lid's speed
+  U_lid and the solids inventory ∫φ dz of the BVP (the closed column keeps its
+  particles) and p_top, τ_top come out of the run: the BVP profile satisfies every
+  condition of the OpenFOAM problem (u(0) = 0, u(h) = U_lid, Θ(0) = Θ_base, Θ′(h) = 0,
+  ∫φ dz), and the OpenFOAM lid stresses are checked against p_top and p_top tanθ.
+* Gravity: the normal part g cosθ in ``constant/g`` (both phases), the along-slope part
+  g sinθ on the particles only (``phaseAcceleration`` fvOption of platform/lib, as in
+  tutorials/inclinedChute: a tilted g does not drive a periodic column). Along the
+  slope dτ/dz = −ρs φ g sinθ.
+* Across: with ``ThetaPressureGradient on`` the solver applies the full gradient of
+  p = ρs H(φ) Θ (Eq. 1), dp/dz = −ρs φ g cosθ, the BVP :func:`bvp.chute` (τ/p = tanθ at
+  every depth). With ``off`` it applies pPrime ∇φ only (pPrime = ρs Θ dH/dφ, what stock
+  kineticTheory always does), and the BVP of the column is :func:`chute_pprime`
+  (ρs Θ H′(φ) dφ/dz = −ρs φ g cosθ; same lid speed and inventory).
+
+Why not a free surface or a slip lid above a dilute atmosphere: at a free surface
+Θ → 0 and φ → 0 (the BVP is singular); the isothermal atmosphere above a flowing layer
+has the scale height Θ/(g cosθ) (≈ 0.02 d here: no finite-φ atmosphere can be resolved);
+and under a frictionless (slip) lid τ → 0 while p stays finite, so τ/p falls below the
+modified model's minimum stress ratio (η_min ≈ ηs(μ), Eqs. 40–43): the top of the column
+is an unsheared yield region, where the OpenFOAM solution is set by the regularisation
+(gammaDotMin, maxNut) rather than by the paper's equations.
+
+The gas does not matter (:func:`gas_terms`, recorded per run): a light perfect gas
+(molar mass 0.289 kg/kmol: 0.0116 kg/m³ at 10⁵ Pa, 300 K, Cp = 1e9 J/(kg K) so that its
+temperature and density stay constant), μg = 1e-6 Pa s, Schiller–Naumann drag, started
+with the particles' velocity profile (the slip stays small). Its buoyancy ρg/ρs =
+4.6e-6 of the particles' weight is left in (not corrected in the BVP). An inviscid gas
+(μg = 1e-12, as the Couette case) left the column unsteady (a residual normal particle
+velocity of ~1 mm/s and φ off by 4.5e-3 on N = 25 and 50, not falling with the mesh).
+
+Units SI: d = 1 mm, ρs = 2500 kg/m³.
+"""
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.integrate import solve_bvp
+
+from ..fileio import atomic_write_text, save_figure
+from ..foam import write_foam_dict
+from . import bvp, foam1d
+from .records import Record
+
+TEMPLATE = Path(__file__).resolve().parent / "cases" / "chute1D"
+CONVERGENCE = TEMPLATE / "convergence.json"
+REPO = bvp.REPO
+RHO_GAS = 1e5 * 0.289 / (8314.47 * 300.0)
+"""Gas density (kg/m³) of ``cases/chute1D/constant/thermophysicalProperties.air``."""
+MU_GAS = 1e-6
+"""Gas viscosity (Pa s) of ``cases/chute1D/constant/thermophysicalProperties.air``."""
+CASE = "chute"
+
+CHUTE_SET = {"h": 0.01, "theta": 25.0, "g": 9.81, "p_top": 25.0, "e": 0.9, "mu": 0.5,
+             "theta_base_factor": 0.5}
+"""The verification state: depth 10 d (d = 1 mm, ρs = 2500 kg/m³) at 25°, lid load
+p_top = 25 Pa (the weight of ≈ 2 d of the layer), e = 0.9, μ = 0.5; Θ at the base half
+the local (zero-flux, Bagnold) value there: a colder base, Θ boundary layer."""
+
+_NOTE = "mkt: 1-D chute (python/mkt/validation/chute_foam.py)"
+
+
+def _write(path: Path, body: str, cls: str = "dictionary") -> None:
+    write_foam_dict(path, body, cls, note=_NOTE)
+
+
+@dataclass(frozen=True)
+class ChuteCase:
+    """Set-up of one 1-D chute run (SI units; ``theta`` in degrees)."""
+
+    n: int
+    h: float = 0.01
+    theta: float = 25.0
+    g: float = 9.81
+    p_top: float = 25.0
+    Theta_base: float = 2e-4
+    e: float = 0.9
+    mu: float = 0.5
+    variant: str = "paper"
+    end_time: float = 2.0
+    delta_t: float = 5e-4
+    write_interval: float = 0.25
+    n_correctors: int = 1
+    theta_pressure_gradient: bool = False
+    """``ThetaPressureGradient on``: the full gradient of p = ρs H Θ (BVP :func:`bvp.chute`);
+    off: pPrime ∇φ only (BVP :func:`chute_pprime`)."""
+    face_momentum: bool = True
+    """PIMPLE ``faceMomentum yes`` (twoPhaseEulerFoam's face-based momentum, pUf): the
+    cell-based form (pU) leaves spurious normal cell velocities of ~0.5 mm/s in the
+    steady column (0.2 mm/s with faceMomentum)."""
+
+    def check(self) -> None:
+        if not (isinstance(self.n, int) and 2 <= self.n <= 100000):
+            raise ValueError(f"n = {self.n!r} cells is outside the valid range [2, 100000]")
+        for name in ("h", "g", "p_top", "Theta_base", "end_time", "delta_t", "write_interval"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
+                raise ValueError(f"{name} = {v!r} is outside the valid range (0, inf)")
+        if not (isinstance(self.theta, (int, float)) and 0 < self.theta < 90):
+            raise ValueError(f"theta = {self.theta!r} degrees is outside the valid range (0, 90)")
+        if self.variant not in ("paper", "refit"):
+            raise ValueError(f"variant = {self.variant!r} must be 'paper' or 'refit' (stock "
+                             f"kinetic theory has no steady chute flow at this angle)")
+
+
+def reference(c: ChuteCase, tol: float = 1e-10) -> bvp.Profile:
+    """The BVP of ``c``: :func:`bvp.chute` (lid load p_top, lid shear p_top tanθ, Θ_base)
+    for ``ThetaPressureGradient on``; for ``off`` :func:`chute_pprime` with the lid speed
+    and the solids inventory of that chute."""
+    mat = bvp.material(c.variant, c.e, c.mu)
+    prof = bvp.chute(mat, c.h, c.theta, c.g, p_top=c.p_top, Theta_base=c.Theta_base, tol=tol)
+    if c.theta_pressure_gradient:
+        return prof
+    return chute_pprime(mat, c.h, c.theta, c.g, U_lid=float(prof.u[-1]),
+                        inventory_m=inventory(prof), Theta_base=c.Theta_base, guess=prof,
+                        tol=tol)
+
+
+def inventory(prof: bvp.Profile) -> float:
+    """∫_0^h φ dz (m) of a chute profile: the one prescribed (:func:`chute_pprime`) or, for
+    :func:`bvp.chute`, from the base pressure (p(0) − p_top)/(ρs g cosθ) (exact for the
+    BVP's momentum balance; the trapezoid rule on the BVP's nodes agrees to ~1e-7)."""
+    i = prof.info
+    if "inventory" in i:
+        return float(i["inventory"])
+    c = math.cos(math.radians(i["theta"]))
+    return float((prof.p[0] - i["p_top"]) / (i["rho_s"] * i["g"] * c))
+
+
+
+def dH_dphi(mat: bvp.Material, phi: np.ndarray) -> np.ndarray:
+    """dH/dφ of the regularised H(φ) = p/(ρs Θ) (Eq. 1), by a central difference
+    (step 1e-6 φ: relative error ~1e-9); pPrime = ρs Θ dH/dφ is the C++ model's."""
+    phi = np.asarray(phi, dtype=float)
+    dp = 1e-6 * phi
+    return (bvp._H(mat, phi + dp) - bvp._H(mat, phi - dp)) / (2.0 * dp)
+
+
+def chute_pprime(mat: bvp.Material, h: float, theta_deg: float, g: float, *,
+                 U_lid: float, inventory_m: float, Theta_base: float,
+                 guess: bvp.Profile, tol: float = 1e-10, max_nodes: int = 20000) -> bvp.Profile:
+    """The chute of the column as twoPhaseEulerFoam solves it with ``ThetaPressureGradient
+    off`` (and as stock kineticTheory always does): the normal balance carries the weight
+    with pPrime ∇φ alone,
+
+        ρs Θ H′(φ) dφ/dz = −ρs φ g cosθ   (pPrime = ρs Θ dH/dφ; no ρs H dΘ/dz),
+
+    along the slope dτ/dz = −ρs φ g sinθ, τ(z) = τ_lid + ρs g sinθ ∫_z^h φ, τ(φ, Θ, γ̇) of
+    Eqs. (44)–(46) inverted for γ̇ (:func:`bvp.gamma_dot_from_tau`), and the Θ balance
+    0 = d/dz(κ dΘ/dz) + Jvis − Γ (Eqs. 47, 50).  Conditions (the OpenFOAM column's):
+    u(0) = 0, Θ(0) = Θ_base, Θ′(h) = 0, u(h) = U_lid (the lid's speed), ∫_0^h φ dz =
+    ``inventory_m`` (m); the lid's shear stress τ_lid is an unknown of the problem.
+    ``guess``: a chute profile to start from (e.g. :func:`bvp.chute`'s).
+    """
+    th = math.radians(theta_deg)
+    cth, sth = math.cos(th), math.sin(th)
+    U0 = max(abs(U_lid), 1e-12)
+    T0 = float(np.max(guess.Theta))
+    q0 = float(np.max(guess.kappa)) * T0 / h
+    M0 = inventory_m
+    tau0 = float(guess.tau[-1])
+
+    def fields(y, par):
+        T = np.maximum(y[1], 1e-12) * T0
+        phi = y[4]
+        tau = par[0] * tau0 + mat.rho_s * g * sth * y[3] * M0
+        gd = bvp.gamma_dot_from_tau(mat, phi, T, tau)
+        return T, phi, gd, bvp.local(mat, phi, T, gd)
+
+    def rhs(s, y, par):
+        T, phi, gd, lc = fields(y, par)
+        return np.vstack([gd * h / U0, (y[2] * q0) / lc.kappa * h / T0,
+                          (lc.Gamma - lc.Jvis) * h / q0, -phi * h / M0,
+                          -phi * g * cth * h / (T * dH_dphi(mat, phi))])
+
+    def bc(ya, yb, par):
+        return np.array([ya[0], ya[1] - Theta_base / T0, yb[2], yb[0] - U_lid / U0,
+                         yb[3], ya[3] - 1.0])
+
+    s = guess.z / h
+    m = np.concatenate([[0.0], np.cumsum(0.5 * (guess.phi[1:] + guess.phi[:-1])
+                                         * np.diff(guess.z))])
+    m = (m[-1] - m) / M0
+    y0 = np.vstack([guess.u / U0, guess.Theta / T0, guess.q / q0, m, guess.phi])
+    sol = solve_bvp(rhs, bc, s, y0, p=np.array([1.0]), tol=tol, max_nodes=max_nodes)
+    if not sol.success:
+        raise bvp.NoSolution(f"chute (pPrime balance) BVP did not converge: {sol.message}")
+    T, phi, gd, _ = fields(sol.y, sol.p)
+    info = {"h": h, "theta": theta_deg, "g": g, "U_lid": U_lid, "inventory": inventory_m,
+            "Theta_base": Theta_base, "tau_lid": float(sol.p[0] * tau0),
+            "balance": "pPrime", "method": "solve_bvp", "tol": tol,
+            "nodes": int(sol.x.size), "max_rms_residual": float(np.max(sol.rms_residuals)),
+            "e": mat.e, "mu": mat.mu, "d": mat.d, "rho_s": mat.rho_s}
+    return bvp._finish("chute", mat, sol.x * h, sol.y[0] * U0, T, phi, gd, sol.y[2] * q0, info)
+
+def write_case(case: Path, c: ChuteCase, prof: bvp.Profile,
+               initial: dict[str, np.ndarray] | None = None) -> None:
+    """Write the case folder ``case`` (removed first if it exists) for the BVP ``prof``.
+
+    Lid speed U_lid = u_BVP(h); initial fields the BVP profile at the cell centres (or
+    ``initial`` = {"z", "u", "Theta", "phi"}: a coarser mesh's steady state), φ scaled to
+    the BVP's inventory; the gas starts with the particles' velocity.
+    """
+    c.check()
+    mat = bvp.material(c.variant, c.e, c.mu)
+    th = math.radians(c.theta)
+    if case.exists():
+        shutil.rmtree(case)
+    (case / "constant").mkdir(parents=True)
+    for f in (TEMPLATE / "constant").iterdir():
+        shutil.copy(f, case / "constant" / f.name)
+    gn, gs = c.g * math.cos(th), c.g * math.sin(th)
+    _write(case / "constant" / "g", f"dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 {-gn!r});",
+           "uniformDimensionedVectorField")
+    _write(case / "constant" / "turbulenceProperties.particles",
+           foam1d._turbulence(c, mat.params))
+    _write(case / "constant" / "fvOptions", f"""\
+slopeGravity
+{{
+    type            phaseAcceleration;
+    active          yes;
+    selectionMode   all;
+    phaseAccelerationCoeffs
+    {{
+        fields          (U.particles);
+        acceleration    ({gs!r} 0 0);
+    }}
+}}
+""")
+    plat = REPO / "platform" / "lib"
+    libs = " ".join(f'"{plat / x}"' for x in ("libmktKineticTheoryModels.so",
+                                               "libmktPhaseAcceleration.so"))
+    _write(case / "system" / "controlDict", f"""\
+application     twoPhaseEulerFoam;
+libs ({libs});
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         {c.end_time!r};
+deltaT          {c.delta_t!r};
+writeControl    runTime;
+writeInterval   {c.write_interval!r};
+purgeWrite      2;
+writeFormat     ascii;
+writePrecision  17;
+writeCompression off;
+timeFormat      general;
+timePrecision   8;
+runTimeModifiable false;
+adjustTimeStep  no;
+""")
+    foam1d.write_numerics(case, c.n_correctors)
+    if c.face_momentum:
+        f = case / "system" / "fvSolution"
+        f.write_text(f.read_text().replace("nOuterCorrectors 1;",
+                                           "nOuterCorrectors 1;\n    faceMomentum     yes;"))
+    foam1d.write_block_mesh(case, c.n, c.h)
+    zc = (np.arange(c.n) + 0.5) * c.h / c.n
+    src = initial if initial is not None else {"z": prof.z, "u": prof.u, "Theta": prof.Theta,
+                                               "phi": prof.phi}
+    zi = np.asarray(src["z"], dtype=float)
+    u0 = np.interp(zc, zi, src["u"])
+    ph = np.interp(zc, zi, src["phi"])
+    ph *= inventory(prof) / (ph.sum() * c.h / c.n)     # the column's exact solids inventory
+    T0 = np.interp(zc, zi, src["Theta"])
+    U_lid = float(prof.u[-1])
+    zg = "    \"(bottom|top)\" { type zeroGradient; }\n"
+    zero = case / "0"
+    nu = foam1d._nonuniform
+    foam1d._scalar(zero / "alpha.particles", "[0 0 0 0 0 0 0]", nu(ph), zg)
+    foam1d._scalar(zero / "alpha.air", "[0 0 0 0 0 0 0]", nu(1.0 - ph), zg)
+    foam1d._scalar(zero / "Theta.particles", "[0 2 -2 0 0 0 0]", nu(T0),
+                   f"    bottom {{ type fixedValue; value uniform {c.Theta_base!r}; }}\n"
+                   "    top { type zeroGradient; }\n")
+    vec = "\n".join(f"({float(x)!r} 0 0)" for x in u0)
+    walls = {"particles": ("    bottom { type fixedValue; value uniform (0 0 0); }\n"
+                           f"    top {{ type fixedValue; value uniform ({U_lid!r} 0 0); }}\n"),
+             "air": "    \"(bottom|top)\" { type slip; }\n"}
+    for phase in ("particles", "air"):
+        foam1d._scalar(zero / f"T.{phase}", "[0 0 0 1 0 0 0]", "uniform 300", zg)
+        calc = "    \"(bottom|top)\" { type calculated; value uniform 0; }\n"
+        foam1d._scalar(zero / f"nut.{phase}", "[0 2 -1 0 0 0 0]", "uniform 0", calc)
+        foam1d._scalar(zero / f"alphat.{phase}", "[1 -1 -1 0 0 0 0]", "uniform 0", calc)
+        _write(zero / f"U.{phase}", f"dimensions [0 1 -1 0 0 0 0];\n"
+               f"internalField nonuniform List<vector> {c.n}\n(\n{vec}\n);\n"
+               + foam1d._patches(walls[phase]), "volVectorField")
+    foam1d._scalar(zero / "p", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
+                   "    \"(bottom|top)\" { type calculated; value uniform 1e5; }\n")
+    foam1d._scalar(zero / "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 1e5",
+                   "    \"(bottom|top)\" { type fixedFluxPressure; value uniform 1e5; }\n")
+
+
+def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, c: ChuteCase,
+              d: float = 1e-3) -> dict[str, float]:
+    """Size of the gas's terms relative to the particle terms of the chute.
+
+    Schiller–Naumann drag (as :func:`foam1d.gas_terms`) with the run's slip: the drag
+    force K|u − u_gas| over the driving weight ρs φ g sinθ, the drag damping 3KΘ of the
+    Θ equation over Γ, the gas shear stress μg |du_gas/dz| over the smallest particle
+    shear stress (at the lid, p_top tanθ) and the buoyancy ρg/ρs (the gas's hydrostatic
+    pressure gradient acting on the particles, relative to their weight).
+    """
+    rho_s = bvp.material(c.variant, c.e, c.mu).rho_s
+    K, slip = foam1d.drag_coefficient(state, d, RHO_GAS, MU_GAS)
+    n = slip.size
+    zc = (np.arange(n) + 0.5) * c.h / n
+    Gamma = np.interp(zc, prof.z, prof.Gamma)
+    drive = rho_s * state["phi"] * c.g * math.sin(math.radians(c.theta))
+    dug = np.abs(np.diff(state["u_air"])) / (c.h / n)
+    tau_min = float(np.min(prof.tau))
+    return {"drag_force_over_weight": float(np.max(K * slip / drive)),
+            "drag_damping_over_dissipation": float(np.max(3 * K * state["Theta"] / Gamma)),
+            "gas_stress_over_tau": float(MU_GAS * np.max(dug, initial=0.0) / tau_min),
+            "buoyancy_over_weight": RHO_GAS / rho_s,
+            "max_slip_m_per_s": float(np.max(slip)), "K_max": float(np.max(K))}
+
+
+def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
+                theta_pressure_gradient: bool = False, end_time: float = 6.0,
+                delta_t: float = 2e-3, workdir: Path | None = None,
+                progress: bool = True) -> dict[str, Any]:
+    """Run the 1-D OpenFOAM chute of :data:`CHUTE_SET` on meshes ``ns``; errors against
+    the BVP (max over cells |f_OpenFOAM − f_BVP| / max |f_BVP|, f = u, Θ, φ).
+
+    nCorrectors = max(1, N // 12) (twoPhaseEulerFoam has no momentum predictor, see
+    :func:`mkt.validation.couette.verify_foam`); the first mesh starts from the BVP
+    profile, each further mesh from the previous one's end state (grid sequencing).
+    """
+    s = CHUTE_SET
+    mat = bvp.material(variant, s["e"], s["mu"])
+    loc = bvp.chute_local(mat, s["h"], s["theta"], s["g"], s["p_top"])
+    Tb = s["theta_base_factor"] * float(loc.Theta[0])
+    workdir = Path(workdir or REPO / "runs" / "validation" / "chute1D")
+    rows: list[dict[str, Any]] = []
+    prof = None
+    initial = None
+    for n in ns:
+        c = ChuteCase(n=int(n), h=s["h"], theta=s["theta"], g=s["g"], p_top=s["p_top"],
+                      Theta_base=Tb, e=s["e"], mu=s["mu"], variant=variant,
+                      end_time=end_time, delta_t=delta_t, write_interval=0.5,
+                      n_correctors=max(1, int(n) // 12),
+                      theta_pressure_gradient=theta_pressure_gradient)
+        if prof is None:
+            prof = reference(c)
+        case = workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}_n{n}"
+        t0 = time.monotonic()
+        write_case(case, c, prof, initial)
+        wall = foam1d.run_case(case)
+        st = foam1d.read_state(case)
+        zc = (np.arange(int(n)) + 0.5) * s["h"] / int(n)
+        initial = {"z": zc, "u": st["u"], "Theta": st["Theta"], "phi": st["phi"]}
+        rows.append({"n": int(n), "n_correctors": c.n_correctors,
+                     "err": foam1d.compare(st, prof, s["h"]),
+                     "steadiness": foam1d.steadiness(case),
+                     "steadiness_by": foam1d.steadiness(case, per_quantity=True),
+                     "wall_s": round(wall, 1), "cpu_s": foam1d.execution_time(case),
+                     "gas": gas_terms(st, prof, c), "time": st["time"],
+                     "profile": {k: [float(x) for x in st[k]] for k in ("u", "Theta", "phi")}})
+        if progress:
+            print(f"chute1D {variant} n={n}: {rows[-1]['err']} steadiness "
+                  f"{rows[-1]['steadiness']:.1e} ({time.monotonic() - t0:.0f} s)", flush=True)
+    for q in ("u", "Theta", "phi"):
+        orders = foam1d.convergence([r["err"][q] for r in rows], [r["n"] for r in rows])
+        for r, o in zip(rows, orders):
+            r.setdefault("order", {})[q] = o
+    tpg = "on" if theta_pressure_gradient else "off"
+    return {"label": f"{variant}, ThetaPressureGradient {tpg} (BVP "
+                     f"{'bvp.chute' if theta_pressure_gradient else 'chute_pprime'})",
+            "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
+            "set": s, "Theta_base": Tb, "U_lid": float(prof.u[-1]),
+            "inventory": inventory(prof), "end_time": end_time, "delta_t": delta_t,
+            "initial": "the BVP profile on the first mesh, then the previous mesh's end state",
+            "bvp": {k: [float(x) for x in getattr(prof, k)] for k in ("z", "u", "Theta", "phi")},
+            "rows": rows}
+
+
+def load_convergence(path: Path = CONVERGENCE) -> dict[str, Any]:
+    """The committed convergence table (``{"series": []}`` if there is none)."""
+    if not Path(path).is_file():
+        return {"series": []}
+    return json.loads(Path(path).read_text())
+
+
+def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> None:
+    """Write the series (atomically) with the date, host and the error definition."""
+    from datetime import datetime, timezone
+    import platform
+    data = {"created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "host": platform.node(),
+            "definition": "max over cells |f_OpenFOAM - f_BVP| / max |f_BVP| at the cell "
+                          "centres, f = u, Theta, phi; order = log(e_{k-1}/e_k)/log(n_k/n_{k-1})",
+            "series": series}
+    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
+
+
+def convergence_records(conv: dict[str, Any]) -> list[Record]:
+    """The OpenFOAM-vs-BVP errors as records (case 'chute', model 'openfoam-<variant>',
+    quantities 'u_vs_bvp', 'Theta_vs_bvp', 'phi_vs_bvp'; dem = None, prediction =
+    rel_error = the difference)."""
+    recs = []
+    for s in conv.get("series", []):
+        st = s["set"]
+        for r in s["rows"]:
+            for q in ("u", "Theta", "phi"):
+                state = {"N": r["n"], "theta": st["theta"], "h": st["h"] / 1e-3,
+                         "p_top": st["p_top"], "e": st["e"], "mu": st["mu"],
+                         "Theta_base": s["Theta_base"],
+                         "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off"}
+                recs.append(Record(CASE, f"openfoam-{s['variant']}", f"{q}_vs_bvp", state,
+                                   None, None, r["err"][q], r["err"][q]))
+    return recs
+
+
+def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
+    """Left: the differences against N (log–log, slope −2 for reference); right: the
+    profiles of the finest mesh over the BVP's."""
+    from . import flow_data
+    plt = flow_data.pyplot()
+    fig, ax = plt.subplots(1, 4, figsize=(13, 3.8))
+    colours = {"u": "C0", "Theta": "C1", "phi": "C2"}
+    for k, s in enumerate(conv.get("series", [])):
+        ns = [r["n"] for r in s["rows"]]
+        for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
+            ax[0].loglog(ns, [r["err"][q] for r in s["rows"]], mk + ("-", "--")[k % 2],
+                         color=colours[q], label=f"{s['variant']}: {q}")
+        if ns:
+            n0 = np.array([ns[0], ns[-1]], dtype=float)
+            ax[0].loglog(n0, s["rows"][0]["err"]["Theta"] * (n0 / n0[0]) ** -2, "k:",
+                         label="slope −2" if k == 0 else None)
+        b = s["bvp"]
+        z = np.array(b["z"]) / 1e-3
+        for a, q, lab in zip(ax[1:], ("u", "Theta", "phi"), ("u (m/s)", "Θ (m²/s²)", "φ")):
+            a.plot(b[q], z, "-", color="k" if k == 0 else "grey", lw=1,
+                   label=f"BVP {s['variant']}")
+            for r in (s["rows"][0], s["rows"][-1]):
+                n = r["n"]
+                zc = (np.arange(n) + 0.5) * s["set"]["h"] / n / 1e-3
+                a.plot(r["profile"][q], zc, "." if n > 60 else "o", ms=2 if n > 60 else 3,
+                       label=f"OpenFOAM {s['variant']} N = {n}")
+            a.set_xlabel(lab)
+    ax[0].axhline(1e-3, color="grey", lw=0.8)
+    ax[0].set_xlabel("cells across the depth N")
+    ax[0].set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
+    ax[0].legend(fontsize=6)
+    ax[1].set_ylabel("z / d")
+    ax[1].legend(fontsize=6)
+    st = conv["series"][0]["set"] if conv.get("series") else CHUTE_SET
+    fig.suptitle(f"1-D chute under a rough lid (θ = {st['theta']:g}°, h = {st['h'] / 1e-3:g} d, "
+                 f"p_top = {st['p_top']:g} Pa, e = {st['e']:g}, μ = {st['mu']:g}, fixed Θ base): "
+                 "OpenFOAM vs the mkt.model BVP", fontsize=9)
+    out = save_figure(fig, path)
+    plt.close(fig)
+    return out
