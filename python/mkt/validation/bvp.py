@@ -71,8 +71,9 @@ REPO = Path(__file__).resolve().parents[3]
 REFIT_PATH = REPO / "dem_calibration" / "fit" / "params.json"
 
 __all__ = ["Material", "material", "Local", "local", "phi_from_p", "gamma_dot_from_tau",
-           "phi_gamma_dot_from_p_tau", "eta_min", "shear_ratio", "Profile", "couette", "couette_homogeneous", "chute", "chute_local",
-           "phi_theta", "theta_stop", "NoSolution", "VARIANTS"]
+           "phi_gamma_dot_from_p_tau", "eta_min", "shear_ratio", "Profile", "couette",
+           "couette_homogeneous", "chute", "chute_local", "phi_theta", "theta_stop",
+           "NoSolution", "VARIANTS"]
 
 
 class NoSolution(ValueError):
@@ -186,8 +187,9 @@ def shear_ratio(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLik
     if mat.variant == "stock":
         raise ValueError("shear_ratio: variant = 'stock' has no M (Table I only)")
     st = model.source_terms(phi, T, gamma_dot, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
+    gd, Tv = np.asarray(gamma_dot, dtype=float), np.asarray(T, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.asarray(gamma_dot, dtype=float) * mat.d * np.sqrt(st.M / np.asarray(T, dtype=float))
+        return gd * mat.d * np.sqrt(st.M / Tv)
 
 
 def local(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike) -> Local:
