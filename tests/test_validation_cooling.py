@@ -137,6 +137,12 @@ def test_openfoam_0d_cooling_matches_the_ode() -> None:
     assert max(r["max_rel_dev"]) < 1e-6 and r["cell_spread"] < 1e-10
     assert max(r["drag_over_dissipation"]) < 1e-8
     assert r["Theta_openfoam"][-1][0] < 0.99 * fc.THETA0     # it did cool
+    # shearCorrection shearRatio (beyond the paper) in the same transient: C++ = ODE with
+    # mkt.model's option; negative control: it is not the paper's cooling
+    s = fc.check_run("shearRatio", 0.7, 0.5, 2e-5, 20, writes=2)
+    assert max(s["max_rel_dev"]) < 1e-6
+    paper_ode = fc.discrete_ode("paper", np.array(fc.PHIS), 0.7, 0.5, 2e-5, 20)[-1]
+    assert np.min(np.abs(np.array(s["Theta_openfoam"][-1]) / paper_ode - 1)) > 1e-3
     d = fc.check_run("paper", 1.0, 0.0, 1e-3, 10, mu_gas=fc.MU_GAS_DRAG, writes=1)
     assert max(d["max_rel_dev"]) < 1e-6
     assert max(d["max_rel_dev_closed_form"]) < 0.01          # first order in dt, 1e-3 s

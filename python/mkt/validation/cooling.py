@@ -69,8 +69,9 @@ def params_for(name: str) -> Parameters:
 def Gamma(name: str, phi: float, T: float, e: float, mu: float, d: float = 1.0,
           rho_s: float = 1.0) -> float:
     """Dissipation rate Γ [W/m³] of model ``name`` at γ̇ = 0 (module doc)."""
-    if name in ("paper", "refit"):
-        st = model.source_terms(phi, T, 0.0, e, mu, d, rho_s, params_for(name))
+    if name in ("paper", "refit"):          # Table I as printed, whatever the default
+        st = model.source_terms(phi, T, 0.0, e, mu, d, rho_s, params_for(name),
+                                shearCorrection="none")
         return float(st.Gamma)
     if name == "shearRatio":
         st = model.source_terms(phi, T, 0.0, e, mu, d, rho_s, DEFAULT,

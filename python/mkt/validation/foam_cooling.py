@@ -54,7 +54,12 @@ RESULT_FILE = REPO_ROOT / "dem_calibration" / "data" / "validation" / "cooling_o
 TOL = 1e-6
 RUNS = ([("paper", e, mu) for e in (0.7, 0.9) for mu in (0.0, 0.5)]
         + [("refit", e, mu) for e in (0.7, 0.9) for mu in (0.0, 0.5)]
+        + [("shearRatio", e, mu) for e in (0.7, 0.9) for mu in (0.0, 0.5)]
         + [("stock", e, 0.0) for e in (0.7, 0.9)])
+
+SHEAR_CORRECTION = {"paper": "none", "refit": "none", "shearRatio": "shearRatio"}
+"""The ``shearCorrection`` each ChialvoSundaresan model runs with (written explicitly
+into the case, so the results do not depend on the default)."""
 
 
 def drag_K(phi: np.ndarray | float, mu_gas: float) -> np.ndarray:
@@ -68,13 +73,15 @@ def gamma_coeff(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: flo
     from .cooling import STOCK_ALPHA_MAX, params_for
     phi = np.asarray(phi, dtype=float)
     theta = np.asarray(theta, dtype=float)
-    if name in ("paper", "refit"):
-        st = model.source_terms(phi, theta, 0.0, e, mu, D, RHO_S, params_for(name))
+    if name in SHEAR_CORRECTION:
+        st = model.source_terms(phi, theta, 0.0, e, mu, D, RHO_S,
+                                params_for("refit" if name == "refit" else "paper"),
+                                shearCorrection=SHEAR_CORRECTION[name])
         return np.asarray(st.gammaCoeff)
     if name == "stock":
         g = stock.g0_SinclairJackson(phi, STOCK_ALPHA_MAX)
         return RHO_S / D * model.K(phi, e, g) * np.sqrt(theta)
-    raise ValueError(f"model = {name!r} is unknown: valid are paper, refit, stock")
+    raise ValueError(f"model = {name!r} is unknown: valid are paper, refit, shearRatio, stock")
 
 
 def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: int,
@@ -134,14 +141,19 @@ def _prepare(case: Path, name: str, e: float, mu: float, mu_gas: float, dt: floa
         model_name = "kineticTheory"
     else:
         model_name = "ChialvoSundaresan"
+        tp = case / "constant" / "turbulenceProperties.particles.ChialvoSundaresan"
+        t = tp.read_text()
+        t = re.sub(r"(\n(\s*)conductivityCorrection\s+\w+;)",
+                   rf"\1\n\2shearCorrection         {SHEAR_CORRECTION[name]};", t, count=1)
         if name == "refit":
-            tp = case / "constant" / "turbulenceProperties.particles.ChialvoSundaresan"
             body = "\n".join("        " + ln for ln in
                              _coeffs_body(params_for("refit"), None).splitlines())
-            t = tp.read_text().replace(
+            t = t.replace(
                 "        // the other constants default to the paper (`mkt tables` writes them)",
                 body)
-            tp.write_text(t)
+        if f"shearCorrection         {SHEAR_CORRECTION[name]};" not in t:
+            raise RuntimeError(f"{tp}: no conductivityCorrection entry to put shearCorrection after")
+        tp.write_text(t)
     return ["-family", "twoPhaseEuler", "-model", model_name, "-e", repr(e), "-mu", repr(mu),
             "-phi", " ".join(repr(p) for p in PHIS), "-endTime", repr(n * dt),
             "-deltaT", repr(dt)]
