@@ -257,9 +257,10 @@ def plot_profiles(res: dict[str, Any] | None, state: dict[str, float], path: Pat
     ax[2].set_xlabel("T / (γ̄ d)²")
     ax[0].set_ylabel("z / d")
     ax[2].set_xscale("log")
-    ax[0].legend(fontsize=7)
+    ax[1].legend(fontsize=7, loc="lower right")
     title = (f"Couette H = {H:g} d, φ̄ = {state['phi']:g}, e = {state['e']:g}, "
-             f"μ = {state['mu']:g}: model walls no slip, zero Θ flux")
+             f"μ = {state['mu']:g}: model walls no slip, zero Θ flux"
+             + ("; dashed: the DEM's slip and wall T" if walls else ""))
     if res is None:
         title += " — no DEM data"
     fig.suptitle(title, fontsize=9)
