@@ -269,10 +269,15 @@ def plot_h_stop(results, e: float, mu: float, path: Path) -> Path:
 
 # ---------------------------------------------------------------------------- entry points
 def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> list[Record]:
+    from . import chute_foam
     res = load_dem(data_dir)
     recs = records(res)
+    conv = chute_foam.load_convergence()
+    recs += chute_foam.convergence_records(conv)
     if figures is not None:
         figures = Path(figures)
+        if conv.get("series"):
+            chute_foam.plot_convergence(conv, figures / "chute_openfoam_convergence.png")
         pairs = sorted({(_state(r)["e"], _state(r)["mu"]) for r in res}) or list(MODEL_PAIRS)
         for e, mu in pairs:
             plot_flow_rule(res, e, mu, figures / f"chute_flow_rule_e{e:g}_mu{mu:g}.png")
@@ -289,9 +294,14 @@ def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> l
     return recs
 
 
-def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR) -> list[Record]:
-    """The model side needs no runs (closed form); the DEM chute campaign is run by
-    ``mkt dem`` and committed: this is :func:`report`."""
+def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR,
+        foam: bool = True) -> list[Record]:
+    """The OpenFOAM 1-D chute verification series (:func:`chute_foam.run_series`, ~30 min
+    on two loaded cores), then :func:`report`. The model side needs no runs (closed
+    form); the DEM chute campaign is run by ``mkt dem`` and committed."""
+    if foam:
+        from . import chute_foam
+        chute_foam.run_series(progress=progress)
     return report(figures=figures)
 
 
@@ -395,7 +405,7 @@ def shear_ratio_survey(results: list[dict[str, Any]] | None = None,
     """Where the shearRatio option acts in a chute: the BVP (:func:`bvp.chute`) of each
     flowing DEM run (steady, accelerating or not settled, with profiles) for ``paper``
     and ``shearRatio``, with Θ at the base fixed to the DEM's T in the first bin above
-    the base plane and a lid of ``lid`` d of the layer's weight (the free surface is
+    the base plane with φ ≥ 0.9 of the core's (not mixed with the base layer) and a lid of ``lid`` d of the layer's weight (the free surface is
     singular, module doc), carrying the DEM layer's weight. Not part of the report
     (~2 s per run). Returns per run: r's minimum and where (z/h), the fraction of the
     depth with r < 1, and the option's effect on core φ, ū and core T
@@ -410,9 +420,14 @@ def shear_ratio_survey(results: list[dict[str, Any]] | None = None,
         prof = res["profiles"]
         z = np.array(prof["z"], dtype=float) - 1.0
         T, _ = flow_data.profile(prof, "T")
-        ok = np.nonzero((z >= 0.0) & np.isfinite(T))[0]
+        phi, _ = flow_data.profile(prof, "phi")
+        core = dem_values(res).get("phi_core")
         weight = (res.get("derived") or {}).get("weight_pressure")
-        if not ok.size or weight is None:
+        if core is None or weight is None:
+            continue
+        # the first bin above the base plane that is not part of the base layer
+        ok = np.nonzero((z >= 0.0) & np.isfinite(T) & (phi >= 0.9 * core[0]))[0]
+        if not ok.size:
             continue
         Tb = float(T[ok[0]])
         row: dict[str, Any] = {"state": s, "dem_state": res.get("state"), "Theta_base": Tb}
