@@ -34,7 +34,8 @@ def test_couette_zero_flux_is_steady_shear(variant):
     """Zero-flux walls: the BVP reproduces mkt.model.steady_shear (Eqs. 29, 42, 1)."""
     m = bvp.material(variant, E, MU)
     pr = bvp.couette(m, H, U, 0.4, tol=1e-8)
-    ss = model.steady_shear(0.4, E, MU, m.params, 2 * U / H, m.d, m.rho_s)
+    ss = model.steady_shear(0.4, E, MU, m.params, 2 * U / H, m.d, m.rho_s,
+                            shearCorrection="none")
     assert np.allclose(pr.Theta, float(ss.T), rtol=1e-9, atol=0)
     assert np.allclose(pr.phi, 0.4, rtol=1e-9)
     assert np.allclose(pr.p, float(ss.p), rtol=1e-9)
@@ -92,7 +93,7 @@ def test_chute_local_is_bagnold(paper):
     pr = bvp.chute_local(paper, 0.02, th, g=9.81)
     ph = bvp.phi_theta(paper, th)
     ss = model.steady_shear(ph, E, MU, paper.params, pr.gamma_dot[:-1], paper.d, paper.rho_s,
-                            regularised=True)
+                            regularised=True, shearCorrection="none")
     assert float(ss.eta[0]) == pytest.approx(math.tan(math.radians(th)), rel=1e-9)
     assert np.allclose(pr.Theta[:-1], ss.T, rtol=1e-9)
     assert np.allclose(pr.Gamma[:-1], pr.Jvis[:-1], rtol=1e-9)
@@ -134,7 +135,7 @@ def test_gamma_dot_inversion(paper):
     phi = np.array([0.1, 0.3, 0.55])
     T = np.array([1e-3, 2e-3, 5e-4])
     gd = np.array([50.0, 80.0, 30.0])
-    st = model.source_terms(phi, T, gd, E, MU, paper.d, paper.rho_s)
+    st = model.source_terms(phi, T, gd, E, MU, paper.d, paper.rho_s, shearCorrection="none")
     assert np.allclose(bvp.gamma_dot_from_tau(paper, phi, T, st.tau), gd, rtol=1e-9)
     emin, _ = bvp.eta_min(paper, phi)
     assert np.all(emin < 0.382)

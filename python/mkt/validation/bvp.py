@@ -186,7 +186,8 @@ def shear_ratio(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLik
     Eq. 31, i.e. Table I's): 1 in steady simple shear; the option acts where r < 1."""
     if mat.variant == "stock":
         raise ValueError("shear_ratio: variant = 'stock' has no M (Table I only)")
-    st = model.source_terms(phi, T, gamma_dot, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
+    st = model.source_terms(phi, T, gamma_dot, mat.e, mat.mu, mat.d, mat.rho_s, mat.params,
+                            shearCorrection="none")
     gd, Tv = np.asarray(gamma_dot, dtype=float), np.asarray(T, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         return gd * mat.d * np.sqrt(st.M / Tv)
@@ -272,7 +273,8 @@ def eta_min(mat: Material, phi: ArrayLike) -> tuple[Array, Array]:
         raise ValueError(f"eta_min: variant = {mat.variant!r} (shearCorrection shearRatio) "
                          f"has no stress ratio eta(I') at fixed phi; valid: Table I variants")
     phi = np.atleast_1d(np.asarray(phi, dtype=float))
-    st = model.source_terms(phi, 1.0, 0.0, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
+    st = model.source_terms(phi, 1.0, 0.0, mat.e, mat.mu, mat.d, mat.rho_s, mat.params,
+                            shearCorrection="none")
     grid = np.logspace(-6, 3, 91)
     et = _eta_Ip(mat, st.beta[:, None], st.etas[:, None], grid[None, :])
     k = np.argmin(et, axis=1)
@@ -304,7 +306,8 @@ def gamma_dot_from_tau(mat: Material, phi: ArrayLike, T: ArrayLike, tau: ArrayLi
         return tau / (mat.rho_s * nu)
     if mat.sheared:
         return _gamma_dot_sheared(mat, phi, T, tau)
-    st = model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s, mat.params)
+    st = model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s, mat.params,
+                            shearCorrection="none")
     r = tau / np.maximum(st.p, 1e-300)
     emin, Imin = eta_min(mat, phi)
     if np.any(r < emin):
@@ -341,7 +344,7 @@ def _gamma_dot_sheared(mat: Material, phi: Array, T: Array, tau: Array) -> Array
                          f"yield stress {float(t0[k])!r} of the unsheared state (shearRatio): "
                          f"no shearing state")
     gss = np.sqrt(T / model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s,
-                                         mat.params).M) / mat.d
+                                         mat.params, shearCorrection="none").M) / mat.d
     hi = np.maximum(gss, 1e-300)
     for _ in range(200):
         low = tau_of(hi) < tau
@@ -387,7 +390,7 @@ def phi_gamma_dot_from_p_tau(mat: Material, p: ArrayLike, T: ArrayLike, tau: Arr
         # Table I's φ from p and the steady-shear γ̇ = √(Θ/M)/d (r = 1) of that φ
         phi = phi_from_p(mat.table_I, p, T, iterations=30)     # to ~1e-9: a start only
         gd = np.sqrt(T / model.source_terms(phi, T, 0.0, mat.e, mat.mu, mat.d, mat.rho_s,
-                                            mat.params).M) / mat.d
+                                            mat.params, shearCorrection="none").M) / mat.d
     phi, gd, ok = _newton_p_tau(mat, p, T, tau, phi, gd, tol)
     if np.all(ok):
         return phi, gd
@@ -538,7 +541,7 @@ def couette_homogeneous(mat: Material, h: float, U: float, phi_mean: float,
         T = float(nu1 * gd * gd * mat.d / model.K(phi_mean, mat.e, g))
     else:
         ss = model.steady_shear(phi_mean, mat.e, mat.mu, mat.params, gd, mat.d, mat.rho_s,
-                                regularised=True)
+                                regularised=True, shearCorrection="none")
         T = float(ss.T)
     z = np.linspace(0.0, h, n)
     one = np.ones_like(z)
@@ -676,7 +679,7 @@ def _eta_ss(mat: Material, phi: Array) -> Array:
         # ρs ν1 √Θ γ̇² = (ρs/d) K Θ^{3/2}: Θ = ν1 γ̇² d/K, τ/p = ν1 γ̇/(H √Θ) = √(ν1 K/d)/H
         return np.sqrt(nu1 * model.K(phi, mat.e, g) / mat.d) / H
     ss = model.steady_shear(phi, mat.e, mat.mu, mat.params, 1.0, mat.d, mat.rho_s,
-                            regularised=True)
+                            regularised=True, shearCorrection="none")
     if mat.sheared:
         # Table I's steady state evaluated with the option (r = 1: the same, checked
         # in the tests)
@@ -762,7 +765,8 @@ def chute_local(mat: Material, h: float, theta_deg: float, g: float = 9.81,
         nu1 = stock.nu_Gidaspow(ph, 1.0, gg, 1.0, mat.d, mat.e)
         Tstar = float(nu1 / (model.K(ph, mat.e, gg) * mat.d))   # Θ/(γ̇ d)²
     else:
-        Tstar = float(model.steady_shear(ph, mat.e, mat.mu, mat.params, regularised=True).T_star)
+        Tstar = float(model.steady_shear(ph, mat.e, mat.mu, mat.params, regularised=True,
+                                         shearCorrection="none").T_star)
         # H at the steady state (with shearRatio evaluated with the option: r = 1 there)
         HM = float(_H(mat, np.array([ph]), np.array([Tstar * mat.d ** 2]), np.array([1.0]))[0])
     gd = np.sqrt(p / (mat.rho_s * HM * Tstar)) / mat.d
