@@ -34,7 +34,8 @@ import numpy as np
 from .. import foam
 
 __all__ = ["SPLIT_PHASES", "BINARY_PHASES", "one_phase_multiphase_case", "split_invariance",
-           "segregation_index", "phase_profiles"]
+           "segregation_index", "phase_profiles", "split_johnson_jackson", "check_split_friction",
+           "split_statistics"]
 
 SPLIT_PHASES = ("particles1", "particles2")
 """The two identical granular phases of tutorials/multiphaseFluidisedBed."""
@@ -69,6 +70,65 @@ def one_phase_multiphase_case(reacting_bed: Path, dest: Path) -> Path:
                   '"libmktMultiphaseKineticTheoryModels.so"')
     _replace_once(s / "fvSolution", "        implicitPhasePressure yes;\n", "")
     return dest
+
+
+_JJ = ("RAS", "ChialvoSundaresanCoeffs")
+"""Where the frictional settings sit in turbulenceProperties.<phase>."""
+
+
+def split_johnson_jackson(alpha_min_friction: float, alpha_max: float, Fr: float, eta: float,
+                          p: float, alpha_delta_min: float, n: int) -> dict[str, float]:
+    """Per-phase Johnson–Jackson settings that put one phase's frictional stress on the
+    summed solids fraction φ of ``n`` identical granular phases (α_k = φ/n).
+
+    The stock model of v1912 sees the phase's own α:
+    p_f(α) = Fr max(α − α_min, 0)^η / max(α_max − α, δ)^p, its derivative
+    p_f' = Fr [η max(α − α_min, 0)^(η−1) (α_max − α) + p max(α − α_min, 0)^η]
+    / max(α_max − α, δ)^(p+1), ν_f = ½ p_f sin φ_f. Dividing α_min, α_max and δ by n
+    and taking Fr_k = Fr n^−(1 − η + p) gives, at α_k = φ/n, exactly
+    p_f,k = p_f(φ)/n (the phase's share w_k = 1/n, as for every extensive closure),
+    ν_f,k = ν_f(φ)/n and p_f,k' = p_f'(φ) (so Σ_k p_f,k' ∇α_k = p_f'(φ) ∇φ): both
+    are homogeneous in (α, α_min, α_max, δ), of degrees η − p and η − p − 1.
+    Only for identical phases; Pa, dimensionless fractions."""
+    if not (isinstance(n, int) and n >= 1):
+        raise ValueError(f"split_johnson_jackson: n = {n!r}, must be an integer >= 1")
+    return {"alphaMinFriction": alpha_min_friction / n, "alphaMax": alpha_max / n,
+            "Fr": Fr * float(n) ** -(1.0 - eta + p), "alphaDeltaMin": alpha_delta_min / n}
+
+
+def _jj_settings(turbulence_properties: Path) -> dict[str, float]:
+    from foamlib import FoamFile
+
+    f = FoamFile(turbulence_properties)
+    c = f[_JJ]
+    if c.get("frictionalStressModel") != "JohnsonJackson":
+        raise ValueError(f"{turbulence_properties}: frictionalStressModel "
+                         f"{c.get('frictionalStressModel')!r}, expected JohnsonJackson")
+    jj = c["JohnsonJacksonCoeffs"]
+    return {"alphaMinFriction": float(c["alphaMinFriction"]), "alphaMax": float(c["alphaMax"]),
+            "Fr": float(jj["Fr"]), "eta": float(jj["eta"]), "p": float(jj["p"]),
+            "phi": float(jj["phi"]), "alphaDeltaMin": float(jj["alphaDeltaMin"])}
+
+
+def check_split_friction(reference: Path, split: Path, phases: tuple[str, ...] = SPLIT_PHASES,
+                         one_phase: str = "particles", rtol: float = 1e-12) -> dict[str, float]:
+    """The split bed's per-phase Johnson–Jackson settings are those of the one-phase
+    ``reference`` bed put on the summed fraction (:func:`split_johnson_jackson`);
+    ValueError naming the phase and the keyword otherwise. Returns the expected
+    per-phase settings."""
+    ref = _jj_settings(Path(reference) / "constant" / f"turbulenceProperties.{one_phase}")
+    want = split_johnson_jackson(ref["alphaMinFriction"], ref["alphaMax"], ref["Fr"],
+                                 ref["eta"], ref["p"], ref["alphaDeltaMin"], len(phases))
+    for key in ("eta", "p", "phi"):
+        want[key] = ref[key]
+    for k in phases:
+        got = _jj_settings(Path(split) / "constant" / f"turbulenceProperties.{k}")
+        for key, value in want.items():
+            if abs(got[key] - value) > rtol * abs(value):
+                raise ValueError(f"{split}: turbulenceProperties.{k} {key} = {got[key]:g}, "
+                                 f"expected {value:g} (the reference's Johnson-Jackson stress "
+                                 f"on the summed fraction of {len(phases)} identical phases)")
+    return want
 
 
 def _field(run: Path, t: str, name: str) -> np.ndarray:
@@ -268,6 +328,84 @@ def multiphase_report(run: Path, out: Path, t_start: float | None = None) -> dic
     return s
 
 
+def _bed_series(run: Path, t_start: float, t_end: float, phases: list[str], bed_alpha: float
+                ) -> dict[str, Any]:
+    """Δp/W samples (function objects) and, per written time in [t_start, t_end], the row profile
+    of the summed α and the α-weighted mean Θ of the bed cells (summed α > bed_alpha)."""
+    from . import bed
+
+    t, dp, rho_g = bed.pressure_drop(run)
+    t_v, vols = foam.load_series(run, "solidsVolume", all_columns=True)
+    vols = np.atleast_2d(vols.T).T
+    _length, area = bed._geometry(run)
+    weight = sum(bed.bed_weight_per_area(float(vols[0, i]), _solids_density(run, k), rho_g, area)
+                 for i, k in enumerate(phases))
+    centres = _centres(run)
+    times, rows, theta = [], [], []
+    for d in foam.time_dirs(run, f"alpha.{phases[0]}"):
+        if not t_start <= float(d.name) <= t_end * (1 + 1e-12):
+            continue
+        n = len(centres)   # a uniform field reads as one value
+        a = [np.broadcast_to(_field(run, d.name, f"alpha.{k}"), (n,)) for k in phases]
+        th = [np.broadcast_to(_field(run, d.name, f"Theta.{k}"), (n,)) for k in phases]
+        a_sum = sum(a)
+        ys, prof = bed._row_profile(centres, a_sum)
+        m = a_sum > bed_alpha
+        theta.append(float(sum(np.sum(ak[m] * tk[m]) for ak, tk in zip(a, th)) / np.sum(a_sum[m])))
+        times.append(float(d.name))
+        rows.append(prof)
+    sel = (t >= t_start) & (t <= t_end * (1 + 1e-12))
+    return {"dp_over_weight": dp[sel] / weight, "times": np.array(times), "y": ys,
+            "rows": np.array(rows), "theta_bed": np.array(theta)}
+
+
+def split_statistics(one: Path, split: Path, t_start: float, t_end: float = np.inf,
+                     phases: tuple[str, ...] = SPLIT_PHASES, one_phase: str = "particles",
+                     bed_alpha: float = 0.1) -> dict[str, Any]:
+    """Time-averaged statistics of the split bed against the one-phase bed over
+    t_start ≤ t ≤ t_end [s]: Δp/W (every function-object sample; standard error by block
+    averaging, mkt.cases.bed.pooled_time_average, its ``standard_error_max``), the
+    α-weighted bed-mean Θ of the written times (same), and the row-averaged summed α
+    profile of the written times with the standard error of each row's mean over the
+    snapshots (std/√n: the snapshots are treated as independent, which they are not
+    for a slugging bed at 0.02 s apart, so this error is a lower bound). The
+    difference split − one of each mean with the combined error √(se₁² + se₂²)."""
+    from . import bed
+
+    out: dict[str, Any] = {"t_start": float(t_start)}
+    series = {"one": _bed_series(Path(one), t_start, t_end, [one_phase], bed_alpha),
+              "split": _bed_series(Path(split), t_start, t_end, list(phases), bed_alpha)}
+    for q in ("dp_over_weight", "theta_bed"):
+        r = {}
+        for name, sr in series.items():
+            x = sr[q]
+            if len(x) >= bed.MIN_SERIES:
+                pt = bed.pooled_time_average([x])
+                r[name] = {"mean": pt["mean"], "standard_error": pt["standard_error_max"],
+                           "samples": int(len(x))}
+            else:
+                r[name] = {"mean": float(np.mean(x)),
+                           "standard_error": float(np.std(x, ddof=1) / np.sqrt(len(x))),
+                           "samples": int(len(x))}
+        r["difference"] = r["split"]["mean"] - r["one"]["mean"]
+        r["difference_standard_error"] = float(np.hypot(r["split"]["standard_error"],
+                                                        r["one"]["standard_error"]))
+        out[q] = r
+    p1, p2 = series["one"]["rows"], series["split"]["rows"]
+    m1, m2 = p1.mean(axis=0), p2.mean(axis=0)
+    se = np.hypot(p1.std(axis=0, ddof=1) / np.sqrt(len(p1)), p2.std(axis=0, ddof=1) / np.sqrt(len(p2)))
+    i = int(np.argmax(np.abs(m2 - m1)))
+    out["alpha_sum_profile"] = {
+        "y": series["one"]["y"].tolist(), "one": m1.tolist(), "split": m2.tolist(),
+        "standard_error": se.tolist(), "snapshots": [int(len(p1)), int(len(p2))],
+        "max_abs_difference": float(abs(m2[i] - m1[i])), "at_y": float(series["one"]["y"][i]),
+        "its_standard_error": float(se[i]),
+        "rows_beyond_2_standard_errors": int(np.count_nonzero(np.abs(m2 - m1) > 2 * se)),
+        "rows": int(len(m1))}
+    out["t_end"] = [float(series["one"]["times"][-1]), float(series["split"]["times"][-1])]
+    return out
+
+
 SPLIT_TOLERANCE = {"steps": 10, "alpha_sum_max_abs": 1e-6, "dp_rel": 1e-6,
                    "theta_max_rel_in_bed": 1e-4, "bed_alpha": 0.1}
 """The split-phase invariance stated for the first ``steps`` time steps against the
@@ -295,21 +433,17 @@ def run_split_check(work: Path, end_time: float = 0.002, write_interval: float =
 
     work = Path(work).resolve()
     work.mkdir(parents=True, exist_ok=True)
-    # compare like with like: the references take the split bed's onset of enduring
-    # contact friction (each phase's model sees its own alpha, docs/cpp.md)
-    key = ("RAS", "ChialvoSundaresanCoeffs", "alphaMinFriction")
-    onset = FoamFile(TUTORIALS / "multiphaseFluidisedBed" / "constant"
-                     / f"turbulenceProperties.{SPLIT_PHASES[0]}")[key]
+    # compare like with like: the split bed's Johnson-Jackson stress is the one-phase
+    # bed's on the summed fraction (each phase's stock model sees its own alpha)
+    check_split_friction(TUTORIALS / "reactingFluidisedBed", TUTORIALS / "multiphaseFluidisedBed")
     run_case("reactingFluidisedBed", work / "reacting", end_time=end_time,
-             write_interval=write_interval, progress=progress,
-             edits={"constant/turbulenceProperties.particles": {key: onset}})
+             write_interval=write_interval, progress=progress)
     run_case("multiphaseFluidisedBed", work / "split", end_time=end_time,
              write_interval=write_interval, progress=progress)
     one = work / "one"
     if one.exists():
         shutil.rmtree(one)
     one_phase_multiphase_case(TUTORIALS / "reactingFluidisedBed", one)
-    _set_entry(one / "constant" / "turbulenceProperties.particles", key, onset)
     control = one / "system" / "controlDict"
     _set_entry(control, "endTime", end_time)
     _set_entry(control, "writeInterval", write_interval)
