@@ -19,9 +19,9 @@ from mkt.validation import bvp, chute_foam as cf, foam1d
 pytestmark = pytest.mark.openfoam
 
 N = 25
-TOL = {"u": 7e-3, "Theta": 5e-2, "phi": 3.5e-3}
+TOL = {"u": 6e-3, "Theta": 4.6e-2, "phi": 3e-3}
 """Coarse-mesh tolerance on N = 25: twice the differences of the committed series' N = 25
-run (u 3.3e-3, Theta 2.3e-2, phi 1.7e-3; docs/validation.md)."""
+run (u 3.0e-3, Theta 2.3e-2, phi 1.5e-3; docs/validation.md)."""
 
 
 def _case(**kw) -> cf.ChuteCase:
@@ -30,7 +30,7 @@ def _case(**kw) -> cf.ChuteCase:
     loc = bvp.chute_local(mat, s["h"], s["theta"], s["g"], s["p_top"])
     base = dict(n=N, h=s["h"], theta=s["theta"], g=s["g"], p_top=s["p_top"],
                 Theta_base=s["theta_base_factor"] * float(loc.Theta[0]), e=s["e"], mu=s["mu"],
-                end_time=3.0, delta_t=2e-3, write_interval=0.5, n_correctors=max(1, N // 12))
+                end_time=2.5, delta_t=2e-3, write_interval=0.25, n_correctors=max(1, N // 12))
     base.update(kw)
     return cf.ChuteCase(**base)
 
@@ -57,8 +57,9 @@ def test_chute1d_against_bvp(run):
     c, prof, case = run
     st = foam1d.read_state(case)
     assert st["time"] == pytest.approx(c.end_time)
+    # written every 125 steps (odd): a step-to-step alternation would show here
     steady = foam1d.steadiness(case)
-    assert steady < 1e-4, f"not steady: {steady:.2e} over the last 0.5 s"
+    assert steady < 1e-4, f"not steady: {steady:.2e} over the last 0.25 s"
     err = foam1d.compare(st, prof, c.h)
     for q, tol in TOL.items():
         assert err[q] < tol, f"{q}: {err[q]:.2e} >= {tol}"
@@ -119,3 +120,5 @@ def test_bad_case_input(tmp_path):
         cf.write_case(tmp_path / "x", _case(variant="stock"), prof)
     with pytest.raises(ValueError, match=r"Theta_base = -1.0 is outside"):
         cf.write_case(tmp_path / "x", _case(Theta_base=-1.0), prof)
+    with pytest.raises(ValueError, match=r"n_outer = 0 is outside the valid range"):
+        cf.write_case(tmp_path / "x", _case(n_outer=0), prof)

@@ -40,6 +40,12 @@ with the particles' velocity profile (the slip stays small). Its buoyancy ρg/ρ
 (μg = 1e-12, as the Couette case) left the column unsteady (a residual normal particle
 velocity of ~1 mm/s and φ off by 4.5e-3 on N = 25 and 50, not falling with the mesh).
 
+Result (docs/validation.md, "The 1-D chute in OpenFOAM against the BVP"): the differences
+come near 1e-3 on N = 100–200 but do not converge with the mesh — the settled column keeps
+a spurious cell velocity normal to the slope (face fluxes zero) whose compression work
+p ∇·U in the Θ equation grows as 1/Δz. ``ThetaPressureGradient on`` is worse (a mode of
+period four cells in φ).
+
 Units SI: d = 1 mm, ρs = 2500 kg/m³.
 """
 from __future__ import annotations
@@ -102,6 +108,9 @@ class ChuteCase:
     theta_pressure_gradient: bool = False
     """``ThetaPressureGradient on``: the full gradient of p = ρs H Θ (BVP :func:`bvp.chute`);
     off: pPrime ∇φ only (BVP :func:`chute_pprime`)."""
+    n_outer: int = 2
+    """PIMPLE nOuterCorrectors: with 1 the solution alternates between two states from one
+    time step to the next (1e-3 of Θ next to the base on N = 25); 2 removes it."""
     face_momentum: bool = True
     """PIMPLE ``faceMomentum yes`` (twoPhaseEulerFoam's face-based momentum, pUf): the
     cell-based form (pU) leaves spurious normal cell velocities of ~0.5 mm/s in the
@@ -110,6 +119,8 @@ class ChuteCase:
     def check(self) -> None:
         if not (isinstance(self.n, int) and 2 <= self.n <= 100000):
             raise ValueError(f"n = {self.n!r} cells is outside the valid range [2, 100000]")
+        if not (isinstance(self.n_outer, int) and 1 <= self.n_outer <= 100):
+            raise ValueError(f"n_outer = {self.n_outer!r} is outside the valid range [1, 100]")
         for name in ("h", "g", "p_top", "Theta_base", "end_time", "delta_t", "write_interval"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
@@ -268,10 +279,10 @@ runTimeModifiable false;
 adjustTimeStep  no;
 """)
     foam1d.write_numerics(case, c.n_correctors)
-    if c.face_momentum:
-        f = case / "system" / "fvSolution"
-        f.write_text(f.read_text().replace("nOuterCorrectors 1;",
-                                           "nOuterCorrectors 1;\n    faceMomentum     yes;"))
+    f = case / "system" / "fvSolution"
+    f.write_text(f.read_text().replace(
+        "nOuterCorrectors 1;", f"nOuterCorrectors {c.n_outer};"
+        + ("\n    faceMomentum     yes;" if c.face_momentum else "")))
     foam1d.write_block_mesh(case, c.n, c.h)
     zc = (np.arange(c.n) + 0.5) * c.h / c.n
     src = initial if initial is not None else {"z": prof.z, "u": prof.u, "Theta": prof.Theta,
@@ -333,16 +344,30 @@ def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, c: ChuteCase,
             "max_slip_m_per_s": float(np.max(slip)), "K_max": float(np.max(K))}
 
 
+
+def compare_phase_mean(case: Path, prof: bvp.Profile, h: float) -> dict[str, float]:
+    """:func:`foam1d.compare` of the mean of the last two written states against ``prof``."""
+    ts = foam1d.times(case)
+    a, b = foam1d.read_state(case, ts[-2]), foam1d.read_state(case, ts[-1])
+    mean = {k: 0.5 * (a[k] + b[k]) for k in ("u", "Theta", "phi")}
+    return foam1d.compare(mean, prof, h)
+
 def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
-                theta_pressure_gradient: bool = False, end_time: float = 6.0,
-                delta_t: float = 2e-3, workdir: Path | None = None,
-                progress: bool = True) -> dict[str, Any]:
+                theta_pressure_gradient: bool = False,
+                end_time: float | dict[int, float] = 4.0, delta_t: float = 2e-3,
+                workdir: Path | None = None, progress: bool = True) -> dict[str, Any]:
     """Run the 1-D OpenFOAM chute of :data:`CHUTE_SET` on meshes ``ns``; errors against
     the BVP (max over cells |f_OpenFOAM − f_BVP| / max |f_BVP|, f = u, Θ, φ).
 
     nCorrectors = max(1, N // 12) (twoPhaseEulerFoam has no momentum predictor, see
-    :func:`mkt.validation.couette.verify_foam`); the first mesh starts from the BVP
-    profile, each further mesh from the previous one's end state (grid sequencing).
+    :func:`mkt.validation.couette.verify_foam`); Δt = ``delta_t`` min(1, 50/N) (with
+    2e-3 s on N = 100 the column drifted away, φ difference 3.6e-3 and rising; 1e-3 s
+    settles); ``end_time`` (s) the same for every mesh or per N. The first mesh starts
+    from the BVP profile, each further mesh from the previous one's end state (grid
+    sequencing). Results are written every odd number of steps (≈ 0.25 s): the solution
+    alternates between two states from one step to the next (amplitude ~1e-3 in Θ next
+    to the base on N = 25), so the last two written states are of opposite phases; the
+    steadiness is their difference, ``err_phase_mean`` the difference of their mean.
     """
     s = CHUTE_SET
     mat = bvp.material(variant, s["e"], s["mu"])
@@ -353,9 +378,13 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
     prof = None
     initial = None
     for n in ns:
+        dt_n = delta_t * min(1.0, 50.0 / int(n))
+        wi = dt_n * (2 * round(0.125 / dt_n) + 1)
+        t_end = end_time[n] if isinstance(end_time, dict) else end_time
+        t_end = wi * math.ceil(t_end / wi - 1e-9)     # end on a write time
         c = ChuteCase(n=int(n), h=s["h"], theta=s["theta"], g=s["g"], p_top=s["p_top"],
                       Theta_base=Tb, e=s["e"], mu=s["mu"], variant=variant,
-                      end_time=end_time, delta_t=delta_t, write_interval=0.5,
+                      end_time=t_end, delta_t=dt_n, write_interval=wi,
                       n_correctors=max(1, int(n) // 12),
                       theta_pressure_gradient=theta_pressure_gradient)
         if prof is None:
@@ -367,8 +396,10 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
         st = foam1d.read_state(case)
         zc = (np.arange(int(n)) + 0.5) * s["h"] / int(n)
         initial = {"z": zc, "u": st["u"], "Theta": st["Theta"], "phi": st["phi"]}
-        rows.append({"n": int(n), "n_correctors": c.n_correctors,
+        rows.append({"n": int(n), "n_correctors": c.n_correctors, "delta_t": c.delta_t,
+                     "end_time": c.end_time, "n_outer": c.n_outer,
                      "err": foam1d.compare(st, prof, s["h"]),
+                     "err_phase_mean": compare_phase_mean(case, prof, s["h"]),
                      "steadiness": foam1d.steadiness(case),
                      "steadiness_by": foam1d.steadiness(case, per_quantity=True),
                      "wall_s": round(wall, 1), "cpu_s": foam1d.execution_time(case),
@@ -383,7 +414,8 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
             r.setdefault("order", {})[q] = o
     tpg = "on" if theta_pressure_gradient else "off"
     return {"label": f"{variant}, ThetaPressureGradient {tpg} (BVP "
-                     f"{'bvp.chute' if theta_pressure_gradient else 'chute_pprime'})",
+                     f"{'bvp.chute' if theta_pressure_gradient else 'chute_pprime'}), "
+                     f"nOuterCorrectors {rows[0]['n_outer'] if rows else '?'}",
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
             "set": s, "Theta_base": Tb, "U_lid": float(prof.u[-1]),
             "inventory": inventory(prof), "end_time": end_time, "delta_t": delta_t,
@@ -423,7 +455,8 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
                 state = {"N": r["n"], "theta": st["theta"], "h": st["h"] / 1e-3,
                          "p_top": st["p_top"], "e": st["e"], "mu": st["mu"],
                          "Theta_base": s["Theta_base"],
-                         "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off"}
+                         "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off",
+                         "nOuterCorrectors": r.get("n_outer", 1)}
                 recs.append(Record(CASE, f"openfoam-{s['variant']}", f"{q}_vs_bvp", state,
                                    None, None, r["err"][q], r["err"][q]))
     return recs
@@ -434,29 +467,38 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
     profiles of the finest mesh over the BVP's."""
     from . import flow_data
     plt = flow_data.pyplot()
-    fig, ax = plt.subplots(1, 4, figsize=(13, 3.8))
+    fig, ax = plt.subplots(1, 4, figsize=(13, 3.8), gridspec_kw={"wspace": 0.35})
     colours = {"u": "C0", "Theta": "C1", "phi": "C2"}
-    for k, s in enumerate(conv.get("series", [])):
+    series = conv.get("series", [])
+    for k, s in enumerate(series):
+        lab = f"{s['variant']}, nOuter {s['rows'][0].get('n_outer', 1)}" if s["rows"] else ""
         ns = [r["n"] for r in s["rows"]]
         for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
-            ax[0].loglog(ns, [r["err"][q] for r in s["rows"]], mk + ("-", "--")[k % 2],
-                         color=colours[q], label=f"{s['variant']}: {q}")
-        if ns:
-            n0 = np.array([ns[0], ns[-1]], dtype=float)
-            ax[0].loglog(n0, s["rows"][0]["err"]["Theta"] * (n0 / n0[0]) ** -2, "k:",
-                         label="slope −2" if k == 0 else None)
+            ax[0].loglog(ns, [r["err"][q] for r in s["rows"]], mk + ("-", "--", ":")[k % 3],
+                         color=colours[q], label=f"{lab}: {q}")
+    if series and series[-1]["rows"]:
+        s = series[-1]
+        ns = [r["n"] for r in s["rows"]]
+        n0 = np.array([ns[0], ns[-1]], dtype=float)
+        ax[0].loglog(n0, s["rows"][0]["err"]["Theta"] * (n0 / n0[0]) ** -2, "k:",
+                     label="slope −2")
         b = s["bvp"]
         z = np.array(b["z"]) / 1e-3
-        for a, q, lab in zip(ax[1:], ("u", "Theta", "phi"), ("u (m/s)", "Θ (m²/s²)", "φ")):
-            a.plot(b[q], z, "-", color="k" if k == 0 else "grey", lw=1,
-                   label=f"BVP {s['variant']}")
+        for a, q, xl in zip(ax[1:], ("u", "Theta", "phi"), ("u (m/s)", "Θ (m²/s²)", "φ")):
+            a.plot(b[q], z, "-", color="k", lw=1, label="BVP (chute_pprime)")
             for r in (s["rows"][0], s["rows"][-1]):
                 n = r["n"]
                 zc = (np.arange(n) + 0.5) * s["set"]["h"] / n / 1e-3
                 a.plot(r["profile"][q], zc, "." if n > 60 else "o", ms=2 if n > 60 else 3,
-                       label=f"OpenFOAM {s['variant']} N = {n}")
-            a.set_xlabel(lab)
+                       label=f"OpenFOAM N = {n} (nOuter {r.get('n_outer', 1)})")
+            a.set_xlabel(xl)
     ax[0].axhline(1e-3, color="grey", lw=0.8)
+    allns = sorted({r["n"] for s in conv.get("series", []) for r in s["rows"]})
+    if allns:
+        from matplotlib.ticker import NullFormatter
+        ax[0].set_xticks(allns)
+        ax[0].set_xticklabels([str(n) for n in allns])
+        ax[0].xaxis.set_minor_formatter(NullFormatter())
     ax[0].set_xlabel("cells across the depth N")
     ax[0].set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
     ax[0].legend(fontsize=6)
@@ -469,3 +511,16 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
     out = save_figure(fig, path)
     plt.close(fig)
     return out
+
+
+SERIES = {"ns": (25, 50, 100, 200), "end_time": {25: 3.0, 50: 3.0, 100: 2.5, 200: 2.5}}
+"""The committed series: meshes and simulated time per mesh (s)."""
+
+
+def run_series(progress: bool = True, variants: tuple[str, ...] = ("paper",)) -> dict[str, Any]:
+    """Run :func:`verify_foam` for ``variants`` on :data:`SERIES` and commit the table to
+    :data:`CONVERGENCE` (``mkt validate run chute``)."""
+    series = [verify_foam(ns=SERIES["ns"], variant=v, end_time=SERIES["end_time"],
+                          progress=progress) for v in variants]
+    save_convergence(series)
+    return load_convergence()
