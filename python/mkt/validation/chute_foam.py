@@ -40,11 +40,12 @@ with the particles' velocity profile (the slip stays small). Its buoyancy ρg/ρ
 (μg = 1e-12, as the Couette case) left the column unsteady (a residual normal particle
 velocity of ~1 mm/s and φ off by 4.5e-3 on N = 25 and 50, not falling with the mesh).
 
-Result (docs/validation.md, "The 1-D chute in OpenFOAM against the BVP"): the differences
-come near 1e-3 on N = 100–200 but do not converge with the mesh — the settled column keeps
-a spurious cell velocity normal to the slope (face fluxes zero) whose compression work
-p ∇·U in the Θ equation grows as 1/Δz. ``ThetaPressureGradient on`` is worse (a mode of
-period four cells in φ).
+Result (docs/validation.md, "The 1-D chute in OpenFOAM against the BVP"): at 30° (φ 0.48–0.555)
+the differences converge at second order to u 3.8e-5, Θ 4.6e-4, φ 1.4e-5 on N = 200; at 25°
+(φ 0.56–0.58, near φc) they come near 1e-3 on N = 100–200 but do not converge — the settled
+column keeps a spurious cell velocity normal to the slope (face fluxes zero) whose
+compression work p ∇·U in the Θ equation grows as 1/Δz. ``ThetaPressureGradient on`` is
+worse (a mode of period four cells in φ).
 
 Units SI: d = 1 mm, ρs = 2500 kg/m³.
 """
@@ -355,7 +356,9 @@ def compare_phase_mean(case: Path, prof: bvp.Profile, h: float) -> dict[str, flo
 def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                 theta_pressure_gradient: bool = False,
                 end_time: float | dict[int, float] = 4.0, delta_t: float = 2e-3,
-                workdir: Path | None = None, progress: bool = True) -> dict[str, Any]:
+                workdir: Path | None = None, progress: bool = True,
+                n_outer: int = 2, tol: float = 1e-10,
+                theta: float | None = None) -> dict[str, Any]:
     """Run the 1-D OpenFOAM chute of :data:`CHUTE_SET` on meshes ``ns``; errors against
     the BVP (max over cells |f_OpenFOAM − f_BVP| / max |f_BVP|, f = u, Θ, φ).
 
@@ -369,11 +372,11 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
     to the base on N = 25), so the last two written states are of opposite phases; the
     steadiness is their difference, ``err_phase_mean`` the difference of their mean.
     """
-    s = CHUTE_SET
+    s = CHUTE_SET if theta is None else dict(CHUTE_SET, theta=float(theta))
     mat = bvp.material(variant, s["e"], s["mu"])
     loc = bvp.chute_local(mat, s["h"], s["theta"], s["g"], s["p_top"])
     Tb = s["theta_base_factor"] * float(loc.Theta[0])
-    workdir = Path(workdir or REPO / "runs" / "validation" / "chute1D")
+    workdir = Path(workdir or REPO / "runs" / "validation" / f"chute1D_theta{s['theta']:g}")
     rows: list[dict[str, Any]] = []
     prof = None
     initial = None
@@ -386,10 +389,11 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                       Theta_base=Tb, e=s["e"], mu=s["mu"], variant=variant,
                       end_time=t_end, delta_t=dt_n, write_interval=wi,
                       n_correctors=max(1, int(n) // 12),
-                      theta_pressure_gradient=theta_pressure_gradient)
+                      theta_pressure_gradient=theta_pressure_gradient, n_outer=n_outer)
         if prof is None:
-            prof = reference(c)
-        case = workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}_n{n}"
+            prof = reference(c, tol=tol)
+        case = (workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}"
+                          f"_outer{n_outer}_n{n}")
         t0 = time.monotonic()
         write_case(case, c, prof, initial)
         wall = foam1d.run_case(case)
@@ -446,7 +450,8 @@ def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> 
 def convergence_records(conv: dict[str, Any]) -> list[Record]:
     """The OpenFOAM-vs-BVP errors as records (case 'chute', model 'openfoam-<variant>',
     quantities 'u_vs_bvp', 'Theta_vs_bvp', 'phi_vs_bvp'; dem = None, prediction =
-    rel_error = the difference)."""
+    rel_error = the difference of the mean of the last two written states where recorded
+    (state 'phase_mean' true), else of the last one)."""
     recs = []
     for s in conv.get("series", []):
         st = s["set"]
@@ -456,25 +461,30 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
                          "p_top": st["p_top"], "e": st["e"], "mu": st["mu"],
                          "Theta_base": s["Theta_base"],
                          "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off",
-                         "nOuterCorrectors": r.get("n_outer", 1)}
+                         "nOuterCorrectors": r.get("n_outer", 1),
+                         "phase_mean": "err_phase_mean" in r}
+                e = r.get("err_phase_mean", r["err"])[q]
                 recs.append(Record(CASE, f"openfoam-{s['variant']}", f"{q}_vs_bvp", state,
-                                   None, None, r["err"][q], r["err"][q]))
+                                   None, None, e, e))
     return recs
 
 
 def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
-    """Left: the differences against N (log–log, slope −2 for reference); right: the
-    profiles of the finest mesh over the BVP's."""
+    """Left: the differences against N (of the mean of the last two written states where
+    recorded, log–log, slope −2 for reference); right: the profiles of the coarsest and
+    finest mesh of the last series over its BVP's (profiles as the last written state)."""
     from . import flow_data
     plt = flow_data.pyplot()
     fig, ax = plt.subplots(1, 4, figsize=(13, 3.8), gridspec_kw={"wspace": 0.35})
     colours = {"u": "C0", "Theta": "C1", "phi": "C2"}
     series = conv.get("series", [])
     for k, s in enumerate(series):
-        lab = f"{s['variant']}, nOuter {s['rows'][0].get('n_outer', 1)}" if s["rows"] else ""
+        lab = (f"{s['variant']} {s['set']['theta']:g}°, nOuter "
+               f"{s['rows'][0].get('n_outer', 1)}" if s["rows"] else "")
         ns = [r["n"] for r in s["rows"]]
         for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
-            ax[0].loglog(ns, [r["err"][q] for r in s["rows"]], mk + ("-", "--", ":")[k % 3],
+            ax[0].loglog(ns, [r.get("err_phase_mean", r["err"])[q] for r in s["rows"]],
+                         mk + ("-", "--", ":")[k % 3],
                          color=colours[q], label=f"{lab}: {q}")
     if series and series[-1]["rows"]:
         s = series[-1]
@@ -500,11 +510,11 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
         ax[0].set_xticklabels([str(n) for n in allns])
         ax[0].xaxis.set_minor_formatter(NullFormatter())
     ax[0].set_xlabel("cells across the depth N")
-    ax[0].set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
+    ax[0].set_ylabel("max |OpenFOAM − BVP| / max |BVP| (phase mean)")
     ax[0].legend(fontsize=6)
     ax[1].set_ylabel("z / d")
     ax[1].legend(fontsize=6)
-    st = conv["series"][0]["set"] if conv.get("series") else CHUTE_SET
+    st = conv["series"][-1]["set"] if conv.get("series") else CHUTE_SET
     fig.suptitle(f"1-D chute under a rough lid (θ = {st['theta']:g}°, h = {st['h'] / 1e-3:g} d, "
                  f"p_top = {st['p_top']:g} Pa, e = {st['e']:g}, μ = {st['mu']:g}, fixed Θ base): "
                  "OpenFOAM vs the mkt.model BVP", fontsize=9)
@@ -513,14 +523,26 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
     return out
 
 
-SERIES = {"ns": (25, 50, 100, 200), "end_time": {25: 3.0, 50: 3.0, 100: 2.5, 200: 2.5}}
-"""The committed series: meshes and simulated time per mesh (s)."""
+SERIES = (
+    {"theta": 25.0, "n_outer": 1, "ns": (25, 50, 100, 200),
+     "end_time": {25: 3.0, 50: 3.0, 100: 2.0, 200: 1.5}, "tol": 1e-10},
+    {"theta": 25.0, "n_outer": 2, "ns": (25, 50, 100, 200),
+     "end_time": {25: 3.0, 50: 3.0, 100: 2.5, 200: 2.5}, "tol": 1e-10},
+    {"theta": 30.0, "n_outer": 1, "ns": (25, 50, 100, 200),
+     "end_time": {25: 3.0, 50: 3.0, 100: 2.0, 200: 1.5}, "tol": 1e-8},
+)
+"""The committed series: angle, nOuterCorrectors, meshes, simulated time per mesh (s) and
+the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10)."""
 
 
 def run_series(progress: bool = True, variants: tuple[str, ...] = ("paper",)) -> dict[str, Any]:
-    """Run :func:`verify_foam` for ``variants`` on :data:`SERIES` and commit the table to
-    :data:`CONVERGENCE` (``mkt validate run chute``)."""
-    series = [verify_foam(ns=SERIES["ns"], variant=v, end_time=SERIES["end_time"],
-                          progress=progress) for v in variants]
+    """Run :func:`verify_foam` for ``variants`` and each entry of :data:`SERIES` and commit
+    the table to :data:`CONVERGENCE` (``mkt validate run chute``; ~30 min on two loaded
+    cores). The committed 25° nOuterCorrectors 1 series was written every 0.25 s (125, 125,
+    250, 500 steps); this writes every odd number of steps."""
+    series = [verify_foam(ns=cfg["ns"], variant=v, end_time=cfg["end_time"],
+                          progress=progress, n_outer=cfg["n_outer"], tol=cfg["tol"],
+                          theta=cfg["theta"])
+              for v in variants for cfg in SERIES]
     save_convergence(series)
     return load_convergence()
