@@ -27,7 +27,7 @@ def test_steady_shear_is_table_I(e, mu):
     """r = 1 in steady simple shear: every closure equals Table I to 1e-12."""
     phi = np.linspace(0.01, DEFAULT.phic(mu) - 0.02, 60)
     ss, T, gd, d = _steady_state(phi, e, mu)
-    a = model.source_terms(phi, T, gd, e, mu, d, 2500.0)
+    a = model.source_terms(phi, T, gd, e, mu, d, 2500.0, shearCorrection="none")
     b = model.source_terms(phi, T, gd, e, mu, d, 2500.0, shearCorrection="shearRatio")
     for name, va in a.as_dict().items():
         vb = getattr(b, name)
@@ -96,7 +96,7 @@ def test_unsheared_gas_is_garzo_dufty_with_eeff(e, mu):
     ratio = s.tau_s / s.p
     assert ratio[0] < 1e-4 and np.all(np.diff(ratio) > 0)
     # negative control: Table I treats the same gas as quasi-static
-    t1 = model.source_terms(phi, T, 0.0, e, mu, d, rho)
+    t1 = model.source_terms(phi, T, 0.0, e, mu, d, rho, shearCorrection="none")
     assert np.all(t1.chi == 0.0) and t1.delta_Gamma[1] > 10
     np.testing.assert_allclose(t1.tau_s / t1.p, t1.etas)
 
@@ -119,7 +119,7 @@ def test_partially_sheared_states_are_between_the_limits():
     gd_ss = np.sqrt(T / ss.T_star) / d
     r = np.array([0.0, 0.25, 0.5, 0.75, 0.999999, 1.0, 2.0])
     s = model.source_terms(phi, T, r * gd_ss, e, mu, d, 2500.0, shearCorrection="shearRatio")
-    t1 = model.source_terms(phi, T, r * gd_ss, e, mu, d, 2500.0)
+    t1 = model.source_terms(phi, T, r * gd_ss, e, mu, d, 2500.0, shearCorrection="none")
     assert np.all(np.diff(s.Gamma[:6]) > 0)
     np.testing.assert_allclose(s.Gamma[0], _gd_torquato_dissipation(phi, T, e, mu, d, 2500.0))
     np.testing.assert_allclose(s.Gamma[5:], t1.Gamma[5:], rtol=1e-12)

@@ -92,19 +92,22 @@ def test_regularised_g0_increasing(mu, a, b):
 
 
 def test_zero_shear_and_zero_temperature():
+    # Table I as printed (shearCorrection none; the default's unsheared limit is tested
+    # in test_model_shear_correction.py)
     # γ̇ = 0: χ = 0 (yield branch) whatever T; no inertial stress, no production
-    s = model.source_terms(0.5, np.array([0.0, 1e-8, 1.0]), 0.0, 0.9, 0.5, 1e-3, 2500.0)
+    s = model.source_terms(0.5, np.array([0.0, 1e-8, 1.0]), 0.0, 0.9, 0.5, 1e-3, 2500.0,
+                           shearCorrection="none")
     np.testing.assert_array_equal(s.chi, 0.0)
     np.testing.assert_array_equal(s.Jvis, 0.0)
     np.testing.assert_array_equal(s.tau_inertial, 0.0)
     # yield viscosity uses the floor gammaDotMin; the yield stress itself is exact
     np.testing.assert_allclose(s.nuYield, s.tau_s / 2500.0 / DEFAULT.gammaDotMin, rtol=1e-14)
     # T = 0 with shear: χ = 1, no pressure, no dissipation
-    s = model.source_terms(0.5, 0.0, 10.0, 0.9, 0.5, 1e-3, 2500.0)
+    s = model.source_terms(0.5, 0.0, 10.0, 0.9, 0.5, 1e-3, 2500.0, shearCorrection="none")
     assert float(s.chi) == 1.0 and float(s.p) == 0.0 and float(s.Gamma) == 0.0
     # χ(γ̇) is continuous as γ̇ → 0 at fixed T
     g = np.logspace(-12, -4, 9)
-    c = model.source_terms(0.5, 1e-2, g, 0.9, 0.5, 1e-3, 2500.0).chi
+    c = model.source_terms(0.5, 1e-2, g, 0.9, 0.5, 1e-3, 2500.0, shearCorrection="none").chi
     assert np.all(np.diff(c) > 0) and c[0] < 1e-10
 
 

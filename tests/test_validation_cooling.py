@@ -44,7 +44,7 @@ def test_rates_from_the_published_formulas() -> None:
     g = (1 - phi / 2) / (1 - phi) ** 3
     assert cooling.s_star("GD", phi, e, 0.0) == pytest.approx(
         12 / math.sqrt(math.pi) * phi * g * (1 - e * e) / 3, rel=1e-13)
-    st = model.source_terms(phi, 1.0, 0.0, e, 0.5, 1.0, 1.0)
+    st = model.source_terms(phi, 1.0, 0.0, e, 0.5, 1.0, 1.0, shearCorrection="none")
     assert float(st.chi) == 0.0                           # γ̇ = 0: the dense-regime blend
     assert cooling.s_star("paper", phi, e, 0.5) == pytest.approx(
         float(st.Kprime * st.delta_Gamma) / (3 * phi), rel=1e-13)

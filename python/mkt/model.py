@@ -482,9 +482,11 @@ SHEAR_CORRECTIONS = ("none", "shearRatio")
 
 ShearCorrection = Literal["none", "shearRatio"]
 
-SHEAR_CORRECTION_DEFAULT: ShearCorrection = "none"
+SHEAR_CORRECTION_DEFAULT: ShearCorrection = "shearRatio"
 """The default of ``shearCorrection`` in :func:`source_terms` and :func:`steady_shear`
-(the C++ default is the same word, ChialvoSundaresanCoeffs; docs/model.md)."""
+(the C++ default is the same word, ChialvoSundaresanCoeffs; docs/model.md): Table I
+exactly in steady simple shear, and the one the homogeneous-cooling validation
+supports (docs/validation.md). ``"none"`` is the paper as printed."""
 
 
 def _check_shear_correction(shearCorrection: str) -> None:

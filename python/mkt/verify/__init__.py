@@ -22,7 +22,6 @@ names it).
 from __future__ import annotations
 
 import argparse
-import inspect
 import re
 import tempfile
 import time
@@ -48,8 +47,7 @@ __all__ = ["Outcome", "verify_closures", "verify_stock", "verify_ras", "verify_s
 STOCK_ALPHA_MAX = 0.63
 STOCK_ALPHA_MIN_FRICTION = 0.5
 STOCK_HS_L = 5e-4
-SHEAR_CORRECTION_DEFAULT: str = inspect.signature(
-    model.source_terms).parameters["shearCorrection"].default
+SHEAR_CORRECTION_DEFAULT: str = model.SHEAR_CORRECTION_DEFAULT
 """The default of shearCorrection of the NumPy reference (``mkt.model.source_terms``):
 the reference of the sets that do not write the keyword, so the C++ default
 (ChialvoSundaresanClosures::shearCorrectionDefault, ChialvoSundaresanClosures.H) must

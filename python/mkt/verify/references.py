@@ -79,7 +79,8 @@ def shear_weight(pts: PointSet, params: Parameters, shearCorrection: str) -> np.
 def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
                    conductivityCorrection: str = "none", submodels: bool = True,
                    torquato=(0.636, 0.49, 1e-3, 1e-6),
-                   shearCorrection: str = "none") -> dict[str, Reference]:
+                   shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT
+                   ) -> dict[str, Reference]:
     """References of the plug-in's sub-models and of the RAS model's closures."""
     out = _inputs(pts)
     p0, T, gd, e, mu, d, rho = pts.phi, pts.T, pts.gamma_dot, pts.e, pts.mu, pts.d, pts.rho_s
@@ -180,7 +181,8 @@ def stock_references(pts: PointSet, alpha_max: float, L: float, alpha_min_fricti
 
 def ras_references(phi, T, gamma_dot, e, mu, d, rho, params: Parameters,
                    conductivityCorrection: str = "none",
-                   shearCorrection: str = "none") -> dict[str, np.ndarray]:
+                   shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT
+                   ) -> dict[str, np.ndarray]:
     """Per-cell fields of the RAS model at a given state (model.source_terms)."""
     st = model.source_terms(phi, T, gamma_dot, e, mu, d, rho, params,
                             conductivityCorrection=conductivityCorrection,

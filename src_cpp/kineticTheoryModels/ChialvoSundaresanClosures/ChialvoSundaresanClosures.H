@@ -120,8 +120,12 @@ enum class ShearCorrection
 };
 
 //- The default of shearCorrection: the ONE place where it is defined (the
-//  Constants below and the keyword reader of ChialvoSundaresanCoeffs use it)
-constexpr ShearCorrection shearCorrectionDefault = ShearCorrection::none;
+//  Constants below and the keyword reader of ChialvoSundaresanCoeffs use it).
+//  shearRatio: identical to Table I in steady simple shear (the calibration)
+//  and in the measured wall-bounded flows (r >= 0.99), and the one the
+//  homogeneous-cooling validation supports (docs/validation.md; README).
+//  SHEAR_CORRECTION_DEFAULT of python/mkt/model.py is the same word.
+constexpr ShearCorrection shearCorrectionDefault = ShearCorrection::shearRatio;
 
 //- phif of Torquato's g0, Eq. (12): the unsheared limit of g0 under
 //  shearCorrection shearRatio (PHIF_TORQUATO of python/mkt/model.py)
