@@ -41,8 +41,9 @@ def test_short_bed_run_and_report(name, tmp_path):
 
 
 def _check_written_pPrime(time_dir):
-    """The diagnostic pPrime (force balance of the report) is ρs Θ dH/dφ of mkt.model
-    (Eqs. 1, 31) where the Johnson–Jackson part is zero (α below alphaMinFriction 0.5)."""
+    """The diagnostic pPrime (force balance of the report) is ρs Θ ∂H/∂φ of mkt.model
+    (Eq. 1 with the default shearCorrection's g0, at the written Θ and γ̇) where the
+    Johnson–Jackson part is zero (α below alphaMinFriction 0.5)."""
     from foamlib import FoamFieldFile
 
     from mkt import model
@@ -51,11 +52,11 @@ def _check_written_pPrime(time_dir):
         return np.asarray(FoamFieldFile(time_dir / n).internal_field, dtype=float)
 
     alpha, theta, pprime = field("alpha.particles"), field("Theta.particles"), field("pPrime.particles")
+    gd = field("gammaDot.particles")
     sel = (alpha > 1e-3) & (alpha < 0.49)
     assert np.count_nonzero(sel) >= 30          # the bed surface rows at 0.01 s
-    e, mu, rho_s = 0.8, 0.3, 2500.0
-    g0 = model.g0(alpha[sel], mu)
-    expected = rho_s * theta[sel] * model.H_prime(alpha[sel], e, g0, model.g0_prime(alpha[sel], mu))
+    e, mu, rho_s, d = 0.8, 0.3, 2500.0, 3e-4
+    expected = model.source_terms(alpha[sel], theta[sel], gd[sel], e, mu, d, rho_s).pPrime
     # the written fields have 8 significant digits (writePrecision 8)
     np.testing.assert_allclose(pprime[sel], expected, rtol=1e-6)
 

@@ -57,8 +57,9 @@ def _run(base_case, d, on: bool) -> np.ndarray:
 
 
 def test_theta_gradient_force(base_case, tmp_path):
-    g0 = model.g0(ALPHA, MU)
-    H = float(model.H(ALPHA, E, g0))
+    # H of the library's default closure at rest (γ̇ = 0): with shearCorrection
+    # shearRatio the shear weight is 0 there, H is Torquato's-g0 H for any Θ > 0
+    H = float(model.source_terms(ALPHA, 1e-2, 0.0, E, MU, 3e-4, 2500.0).H)
     expected = -(H / ALPHA) * DTHETA_DY * DT
     on = _run(base_case, tmp_path / "on", True)
     inner = on[20:180, 2:28]        # away from the boundaries' one-sided gradients
