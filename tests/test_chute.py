@@ -40,7 +40,10 @@ from mkt.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 MKT_LIB = ROOT / "platform" / "lib" / "libmktKineticTheoryModels.so"
-COARSE = {"system/blockMeshDict": {"ny": 30}}
+# a coarser mesh, and 6 PIMPLE outer correctors instead of the tutorial's 3, so that the
+# momentum balance below is not dominated by the lag of the unconverged correctors
+COARSE = {"system/blockMeshDict": {"ny": 30},
+          "system/fvSolution": {("PIMPLE", "nOuterCorrectors"): 6}}
 
 pytestmark = [
     pytest.mark.skipif(shutil.which("twoPhaseEulerFoam") is None,
@@ -107,12 +110,15 @@ def test_chute_momentum_balance(chute_run):
     """Newton's second law for every layer: tau + dM/dt - F = W_t.
 
     Tolerance 2 % where more than a quarter of the base weight lies above the face
-    (measured 1.1 %), 6 % over the whole layer (measured 3.8 %, at the surface where
-    the layer dilates and the momentum flux F is estimated from cell values). The
-    residual is not round-off: twoPhaseEulerFoam has no momentum predictor, so the
-    viscous stress of the large granular viscosity lags by the unconverged part of
-    the 3 outer correctors while the layer accelerates; it decays with the
-    acceleration (4.5 % at t = 0.1 s, 1.1 % at 0.3 s, 0.16 % at steady state).
+    (measured 0.30 % with the 6 outer correctors of this run), 6 % over the whole layer
+    (measured 3.7 %, at the surface where the layer dilates and the momentum flux F is
+    estimated from cell values). The residual is not round-off: twoPhaseEulerFoam has no
+    momentum predictor, so the viscous stress of the large granular viscosity lags by
+    the unconverged part of the outer correctors while the layer accelerates: with the
+    tutorial's 3 correctors the lower-layer residual is 2.0 % (1.9 % with
+    `shearCorrection none`), with 6 it is 0.30 % (2026-12-15, 25°, ny 30, t = 0.28–0.3 s,
+    acceleration term 0.30–0.33 of the weight); it also decays with the acceleration
+    (0.16 % at steady state).
     """
     _run, s, _out = chute_run
     assert s["newton_previous_time"] == pytest.approx(0.28)

@@ -139,3 +139,19 @@ def test_limits_are_finite():
 def test_bad_value_is_refused():
     with pytest.raises(ValueError, match="shearCorrection = 'tableI' must be one of none, shearRatio"):
         model.source_terms(0.3, 1.0, 1.0, 0.9, 0.5, 1e-3, 2500.0, shearCorrection="tableI")
+
+
+def test_shear_ratio_function():
+    """mkt.model.shear_ratio: 1 in steady simple shear (Eq. 29), 0 without shear,
+    1/√7 at seven times the steady-shear T, and its weight in closed form."""
+    phi = np.linspace(0.05, 0.55, 11)
+    ss, T, gd, d = _steady_state(phi, 0.8, 0.3)
+    np.testing.assert_allclose(model.shear_ratio(phi, T, gd, 0.8, 0.3, d), 1.0, rtol=1e-14)
+    assert np.all(model.shear_ratio(phi, T, 0.0, 0.8, 0.3, d) == 0.0)
+    T2 = 7.0 * T                                   # hotter than steady shear: r = 1/sqrt(7)
+    r = model.shear_ratio(phi, T2, gd, 0.8, 0.3, d)
+    np.testing.assert_allclose(r, 7.0 ** -0.5, rtol=1e-13)
+    # w = 1 − (1 − r²)² = 1 − (6/7)² = 13/49 in closed form
+    np.testing.assert_allclose(model.shear_ratio_weight(r), 13.0 / 49.0, rtol=1e-13)
+    with pytest.raises(ValueError, match="gamma_dot"):
+        model.shear_ratio(0.3, 1.0, -1.0, 0.8, 0.3, 1e-3)

@@ -44,7 +44,7 @@ __all__ = [
     "f", "eeff", "K_prime", "psi", "M", "M_dense", "beta", "I", "I_prime", "chi", "B",
     "eta", "delta_tau", "delta_Gamma", "kappa_star", "kappa", "lambda_bulk",
     "SteadyShear", "steady_shear", "SourceTerms", "source_terms",
-    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT", "shear_ratio_weight",
+    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT", "shear_ratio", "shear_ratio_weight",
 ]
 
 
@@ -509,6 +509,26 @@ def shear_ratio_weight(r: ArrayLike) -> Array:
     """
     q = np.minimum(_check_nonnegative("r", r), 1.0) ** 2
     return 1.0 - (1.0 - q) ** 2
+
+
+def shear_ratio(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLike,
+                mu: ArrayLike, d: ArrayLike, params: Parameters = DEFAULT) -> Array:
+    """Shear ratio r = γ̇d/√(T/M) of a local state (M of Eq. 30 with the g0 of Eq. 31,
+    regularised, at φe = max(φ, phiMin)): r = 1 in steady simple shear, 0 without shear,
+    ∞ where T = 0 or M = ∞ (e = 1, μ = 0) with γ̇ > 0. The argument of
+    :func:`shear_ratio_weight` (``shearCorrection shearRatio``, docs/model.md)."""
+    ee = _check_e(e)
+    m = params.check_mu(mu)
+    Tv = _check_nonnegative("T", T)
+    gd = _check_nonnegative("gamma_dot", gamma_dot)
+    dd = _check_positive("d", d)
+    pe = np.maximum(_check_phi(phi, None, regularised=True), params.phiMin)
+    phic = params.interpolate(params.phicTable, m)
+    g = _g0_CS2013(pe, phic, params.alpha2, params.deltaPhiReg, True)[0]
+    Ms = _M(J(pe, ee, g), _K(pe, g, ee - _f(m, params)),
+            _dense(pe, phic, params.alpha1, params.deltaPhiReg, True))[0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(gd * dd == 0.0, 0.0, gd * dd / np.sqrt(Tv / Ms))
 
 
 def _shear_ratio_weight(p: Array, T: Array, gdd: Array, e: Array, ef: Array,
