@@ -127,16 +127,25 @@ def test_closures_equal_the_numpy_reference(long_runs, family, nprocs):
     case, _ = long_runs(family, nprocs)
     roots = [case] if nprocs == 1 else sorted(case.glob("processor*"))
     assert len(roots) == nprocs
-    phi, chi = [], []
+    phi, chi, w = [], [], []
     for root in roots:
         for t in time_dirs(root)[1:]:
             worst, st = cross_check(root, t)
             phi.append(st.phi_e)
             chi.append(st.chi)
-    # the states cover the regimes: dilute and dense cells, both limits of chi
-    phi, chi = np.concatenate(phi), np.concatenate(chi)
+            w.append(model.shear_ratio_weight(model.shear_ratio(
+                read_field(root, t, "alpha.particles").clip(0.0, 1.0),
+                read_field(root, t, "Theta.particles"),
+                read_field(root, t, "gammaDot.particles"), E, MU, D_PARTICLE)))
+    # the states cover the regimes: dilute and dense cells, the inertial limit of chi
+    # and both limits of the default shearCorrection shearRatio's weight (unsheared
+    # cells, w -> 0, and Table I cells, w = 1; the quasi-static chi -> 0 of Table I at
+    # low shear is then reached only near phic, not in this bed: the verify point sets
+    # cover it)
+    phi, chi, w = np.concatenate(phi), np.concatenate(chi), np.concatenate(w)
     assert phi.min() < 1e-3 and phi.max() > 0.5
-    assert chi.min() < 0.1 and chi.max() > 0.9
+    assert chi.max() > 0.9
+    assert w.min() < 0.1 and w.max() == 1.0
 
 
 def test_cross_check_detects_a_wrong_constant(long_runs):
