@@ -525,8 +525,7 @@ def shear_ratio(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLike
     pe = np.maximum(_check_phi(phi, None, regularised=True), params.phiMin)
     phic = params.interpolate(params.phicTable, m)
     g = _g0_CS2013(pe, phic, params.alpha2, params.deltaPhiReg, True)[0]
-    Ms = _M(J(pe, ee, g), _K(pe, g, ee - _f(m, params)),
-            _dense(pe, phic, params.alpha1, params.deltaPhiReg, True))[0]
+    Ms = _M_table_I(pe, ee, ee - _f(m, params), g, phic, params)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(gd * dd == 0.0, 0.0, gd * dd / np.sqrt(Tv / Ms))
 
@@ -537,9 +536,14 @@ def _shear_ratio_weight(p: Array, T: Array, gdd: Array, e: Array, ef: Array,
     the g0 of Eq. (31) (Table I's steady state). Where M = ∞ (e = 1, μ = 0) or T = 0,
     r = ∞ for γ̇ > 0 and w = 1; at γ̇ = 0 and T = 0 (a cold, static packing) w = 1 too.
     """
-    Ms = _M(J(p, e, g), _K(p, g, ef),
-            _dense(p, phic, params.alpha1, params.deltaPhiReg, True))[0]
-    return _weight_at(gdd, T, Ms)
+    return _weight_at(gdd, T, _M_table_I(p, e, ef, g, phic, params))
+
+
+def _M_table_I(p: Array, e: Array, ef: Array, g: Array, phic: Array,
+               params: Parameters) -> Array:
+    """M of Eq. (30), regularised, with the g0 ``g`` of Eq. (31): Table I's steady state."""
+    return _M(J(p, e, g), _K(p, g, ef),
+              _dense(p, phic, params.alpha1, params.deltaPhiReg, True))[0]
 
 
 def _weight_at(gdd: Array, T: Array, Ms: Array) -> tuple[Array, Array]:
