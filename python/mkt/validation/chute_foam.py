@@ -118,14 +118,10 @@ class ChuteCase:
     steady column (0.2 mm/s with faceMomentum)."""
 
     def check(self) -> None:
-        if not (isinstance(self.n, int) and 2 <= self.n <= 100000):
-            raise ValueError(f"n = {self.n!r} cells is outside the valid range [2, 100000]")
+        foam1d.check_cells_and_positive(
+            self, ("h", "g", "p_top", "Theta_base", "end_time", "delta_t", "write_interval"))
         if not (isinstance(self.n_outer, int) and 1 <= self.n_outer <= 100):
             raise ValueError(f"n_outer = {self.n_outer!r} is outside the valid range [1, 100]")
-        for name in ("h", "g", "p_top", "Theta_base", "end_time", "delta_t", "write_interval"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
-                raise ValueError(f"{name} = {v!r} is outside the valid range (0, inf)")
         if not (isinstance(self.theta, (int, float)) and 0 < self.theta < 90):
             raise ValueError(f"theta = {self.theta!r} degrees is outside the valid range (0, 90)")
         if self.variant not in ("paper", "refit"):

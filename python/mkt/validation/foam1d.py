@@ -27,6 +27,7 @@ import subprocess
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -47,6 +48,17 @@ def _write(path: Path, body: str, cls: str = "dictionary") -> None:
     write_foam_dict(path, body, cls, note=_NOTE)
 
 
+def check_cells_and_positive(case: Any, names: tuple[str, ...]) -> None:
+    """ValueError unless ``case.n`` is an int in [2, 100000] and every field in ``names``
+    is a finite number > 0 (the set-up checks of the 1-D cases)."""
+    if not (isinstance(case.n, int) and 2 <= case.n <= 100000):
+        raise ValueError(f"n = {case.n!r} cells is outside the valid range [2, 100000]")
+    for name in names:
+        v = getattr(case, name)
+        if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
+            raise ValueError(f"{name} = {v!r} is outside the valid range (0, inf)")
+
+
 @dataclass(frozen=True)
 class CouetteCase:
     """Set-up of one 1-D Couette run (SI units)."""
@@ -64,11 +76,11 @@ class CouetteCase:
     write_interval: float = 1.0
     theta_pressure_gradient: bool = True
     n_correctors: int = 1
+    """PIMPLE nCorrectors: twoPhaseEulerFoam has no momentum predictor, so each
+    corrector is one Jacobi sweep of the (implicit-in-name) viscous term."""
     acceleration: float = 0.0
     """Body acceleration (m/s²) along +x on the particles (``phaseAcceleration`` fvOption
     of platform/lib, as the inclinedChute tutorial's along-slope gravity)."""
-    """PIMPLE nCorrectors: twoPhaseEulerFoam has no momentum predictor, so each
-    corrector is one Jacobi sweep of the (implicit-in-name) viscous term."""
 
     @property
     def balance(self) -> str:
@@ -76,12 +88,7 @@ class CouetteCase:
         return "p" if (self.theta_pressure_gradient and self.variant != "stock") else "phi"
 
     def check(self) -> None:
-        if not (isinstance(self.n, int) and 2 <= self.n <= 100000):
-            raise ValueError(f"n = {self.n!r} cells is outside the valid range [2, 100000]")
-        for name in ("h", "U", "end_time", "delta_t", "write_interval"):
-            v = getattr(self, name)
-            if not (v > 0 and math.isfinite(v)):
-                raise ValueError(f"{name} = {v!r} is outside the valid range (0, inf)")
+        check_cells_and_positive(self, ("h", "U", "end_time", "delta_t", "write_interval"))
         if self.variant not in bvp.VARIANTS:
             raise ValueError(f"variant = {self.variant!r} must be one of {bvp.VARIANTS}")
         if not (0 < self.phi_mean < 0.6):
