@@ -8,7 +8,13 @@ size present, and, where all three sizes exist, the size effect of the N = 2048 
 a weighted fit q(N) = q_inf + a/N: a/2048 +- its standard error, also relative to q_inf.
 Points finished at one size only are listed as such.
 
-    .venv/bin/python dem_calibration/finite_size.py [DIR_2048 DIR_8192 DIR_32768]
+With ``--json OUT`` it also writes the size-effect table that ``mkt dem fit
+--size-systematic OUT`` adds to the fit's standard errors (schema mkt.dem.size_effect/1;
+committed as data/finite_size/size_effect.json): per point and quantity the effect of
+N = 2048 relative to the large-N value, effect_rel = (a/2048)/q_inf from the a/N fit where
+all three sizes exist, else (q_2048 - q_largest)/q_largest, with its standard error.
+
+    .venv/bin/python dem_calibration/finite_size.py [--json OUT] [DIR_2048 DIR_8192 DIR_32768]
 """
 from __future__ import annotations
 
@@ -51,8 +57,22 @@ def size_effect(N: np.ndarray, q: np.ndarray, s: np.ndarray) -> dict[str, float]
 
 
 def main(argv: list[str]) -> int:
-    from mkt.dem.store import results_table
+    import json
 
+    from mkt.dem.store import results_table
+    from mkt.fileio import atomic_write_text
+
+    out = None
+    if argv[:1] == ["--json"]:
+        if len(argv) < 2:
+            print("finite_size.py: --json needs an output path", file=sys.stderr)
+            return 2
+        out, argv = Path(argv[1]), argv[2:]
+    if argv and len(argv) != len(SIZES):
+        print(f"finite_size.py: give {len(SIZES)} folders (N = {SIZES}) or none, got {argv}",
+              file=sys.stderr)
+        return 2
+    records = []
     dirs = dict(zip(SIZES, argv)) if argv else {
         N: HERE / "data" / "finite_size" / f"N{N}" for N in SIZES}
     tab = {N: results_table(Path(dirs[N]), require_settled=False)
@@ -75,6 +95,16 @@ def main(argv: list[str]) -> int:
             m = np.array([tab[N][q][rows[N][k]] for N in sizes])
             s = np.array([tab[N][q + "_sem"][rows[N][k]] for N in sizes])
             r = size_effect(np.array(sizes), m, s)
+            rec = {"mu": k[0], "e": k[1], "phi": k[2], "quantity": q, "sizes": sizes,
+                   "values": m.tolist(), "sems": s.tolist(), "z": r["z"]}
+            if "effect" in r:
+                rec.update(effect_rel=r["effect"] / r["q_inf"],
+                           effect_se_rel=r["effect_se"] / abs(r["q_inf"]),
+                           method=f"a/N fit, a/{sizes[0]} over q_inf", chi2=r["chi2"])
+            else:
+                rec.update(effect_rel=r["diff"] / m[-1], effect_se_rel=r["diff_se"] / abs(m[-1]),
+                           method=f"(q_{sizes[0]} - q_{sizes[-1]}) / q_{sizes[-1]}")
+            records.append(rec)
             line = (f"{q:7s} mu={k[0]:.2g} e={k[1]:.2g} phi={k[2]:.3f}: "
                     + "  ".join(f"N={N}: {mi:.4g}±{si:.2g}" for N, mi, si in zip(sizes, m, s))
                     + f"  z({sizes[0]} vs {sizes[-1]}) = {r['z']:+.1f}"
@@ -83,6 +113,13 @@ def main(argv: list[str]) -> int:
                 line += (f";  a/{sizes[0]} = {r['effect']:+.3g}±{r['effect_se']:.2g} "
                          f"({100 * r['effect'] / r['q_inf']:+.1f} % of q_inf, chi2 {r['chi2']:.1f})")
             print(line)
+    if out is not None:
+        atomic_write_text(out, json.dumps({
+            "schema": "mkt.dem.size_effect/1",
+            "description": "finite-size effect of the N = 2048 data relative to large N "
+                           "(docs/dem.md, Finite-size study); mkt dem fit --size-systematic",
+            "records": records}, indent=1) + "\n")
+        print(f"wrote {out} ({len(records)} records)")
     return 0
 
 

@@ -57,3 +57,20 @@ def test_bad_input_is_refused(N, q, s):
 def test_no_results_at_all(tmp_path, capsys):
     assert fs.main([str(tmp_path / "a"), str(tmp_path / "b"), str(tmp_path / "c")]) == 1
     assert "no state point" in capsys.readouterr().out
+
+
+def test_json_table_from_the_committed_data(tmp_path):
+    """--json writes one record per point and quantity measured at >= 2 sizes; a two-size
+    record's effect is the closed form (q_small - q_large)/q_large of its own values, and
+    the table loads as `mkt dem fit --size-systematic` reads it."""
+    from mkt import fit
+    out = tmp_path / "size_effect.json"
+    assert fs.main(["--json", str(out)]) == 0
+    recs = fit.load_size_systematic(out)
+    assert len(recs) >= 18 and {r["quantity"] for r in recs} == set(fs.QUANTITIES)
+    for r in recs:
+        assert r["sizes"][0] == 2048 and len(r["sizes"]) >= 2
+        if len(r["sizes"]) == 2:
+            v = r["values"]
+            assert r["effect_rel"] == pytest.approx((v[0] - v[1]) / v[1], rel=1e-12)
+    assert fs.main(["--json"]) == 2

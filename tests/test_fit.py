@@ -8,6 +8,7 @@ cent), with a reduced χ² near 1.
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -84,3 +85,82 @@ def test_written_parameter_file_feeds_tables(tmp_path):
     from mkt import tables
     text = tables.coefficient_dictionary(params.load(out))
     assert f"alpha2           {tables.format_number(r.params.alpha2)};" in text
+
+
+# ---- one system size per fit; the finite-size systematic --------------------------------
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _point(path, phi, N, T=1.0):
+    res = {k: {"mean": v, "sem": 0.01 * v} for k, v in (("T_star", T), ("p_star", 1.4), ("eta", 0.28))}
+    path.write_text(json.dumps({"schema": "mkt.dem.point/1", "status": "done",
+                                "state": {"phi": phi, "e": 0.9, "mu": 0.0}, "results": res,
+                                "metadata": {"N": N}}))
+
+
+def test_mixed_system_sizes_are_refused(tmp_path):
+    _point(tmp_path / "a.json", 0.3, 2048)
+    _point(tmp_path / "b.json", 0.4, 2048)
+    assert len(fit.load_dem(tmp_path)) == 2
+    _point(tmp_path / "c.json", 0.3, 8192)
+    with pytest.raises(ValueError, match=r"2 points at N = 2048, 1 points at N = 8192"):
+        fit.load_dem(tmp_path)
+
+
+def test_committed_refit_is_reproduced_from_the_production_folders():
+    """The documented command's data (docs/dem.md §9) give the committed refit: 64 points,
+    the constants to 1e-6 (the fit is deterministic up to the optimiser's path)."""
+    folders = sorted(REPO.glob("dem_calibration/data/mu*")) + sorted(REPO.glob("dem_calibration/data/dense_*"))
+    data = fit.load_dem(folders)
+    assert len(data) == 64
+    ref = json.loads((REPO / "dem_calibration/fit/params.json").read_text())
+    got = fit.fit(data).params
+    for k in ("alpha1", "alpha2", "fA", "fB", "I0", "alpha", "psiA", "psiC"):
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-6), k
+    assert list(got.phicTable) == pytest.approx(ref["phicTable"], rel=1e-6)
+    assert list(got.etasTable) == pytest.approx(ref["etasTable"], rel=1e-6)
+    with pytest.raises(ValueError, match="mixes system sizes"):
+        fit.load_dem(REPO / "dem_calibration/data")       # the finite-size data are beside them
+
+
+TABLE = [dict(mu=m, phi=p, quantity=q, effect_rel=er, effect_se_rel=es)
+         for q in ("T_star", "p_star", "eta")
+         for m, p, er, es in ((0.0, 0.2, 0.03, 0.04), (0.0, 0.6, 0.0, 0.01),
+                              (0.5, 0.2, -0.06, 0.08), (0.5, 0.6, 0.0, 0.0))]
+
+
+def test_size_systematic_interpolates_linearly_and_holds_the_ends():
+    rel = fit.size_systematic_rel
+    # at the table points: sqrt(effect^2 + se^2)
+    assert rel(TABLE, "T_star", [0.2, 0.6, 0.2, 0.6], [0, 0, 0.5, 0.5]) == pytest.approx([0.05, 0.01, 0.1, 0.0])
+    # linear in phi at one mu, constant beyond the ends
+    assert rel(TABLE, "p_star", [0.4, 0.1, 0.7], [0, 0, 0]) == pytest.approx([0.03, 0.05, 0.01])
+    # linear in mu between the nodes (at phi = 0.2: 0.05 and 0.1), constant beyond
+    assert rel(TABLE, "eta", [0.2, 0.2, 0.2], [0.25, 0.1, 1.0]) == pytest.approx([0.075, 0.06, 0.1])
+    with pytest.raises(ValueError, match="quantity = 'Theta'"):
+        rel(TABLE, "Theta", [0.2], [0.0])
+
+
+def test_with_size_systematic_adds_in_quadrature_and_keeps_values():
+    d = fit.synthetic(TRUE, [0.2, 0.4, 0.6], [0.9], [0.0, 0.5], rel_noise=0.01, seed=3)
+    out = fit.with_size_systematic(d, TABLE)
+    for q in ("T_star", "p_star", "eta"):
+        v, e0, e1 = getattr(d, q), getattr(d, q + "_err"), getattr(out, q + "_err")
+        s = fit.size_systematic_rel(TABLE, q, d.phi, d.mu) * np.abs(v)
+        assert np.array_equal(getattr(out, q), v)
+        assert e1 == pytest.approx(np.sqrt(e0**2 + s**2), rel=1e-14)
+    assert np.any(out.T_star_err > d.T_star_err)             # the control: it does act
+    zero = [dict(r, effect_rel=0.0, effect_se_rel=0.0) for r in TABLE]
+    assert np.array_equal(fit.with_size_systematic(d, zero).p_star_err, d.p_star_err)
+
+
+def test_cli_size_systematic_bad_table(tmp_path, capsys):
+    from mkt.cli import main
+    bad = tmp_path / "t.json"
+    bad.write_text(json.dumps({"schema": "something/1"}))
+    folders = [str(p) for p in sorted(REPO.glob("dem_calibration/data/mu0_e0.9"))]
+    rc = main(["dem", "fit", *folders, "--plots", "", "--out", str(tmp_path / "p.json"),
+               "--size-systematic", str(bad)])
+    assert rc == 2
+    assert "--size-systematic" in capsys.readouterr().err

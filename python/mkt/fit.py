@@ -20,7 +20,9 @@ in which the paper constitutes them (Sec. IV C), each by weighted least squares
 Uncertainties are the square roots of the diagonal of (JᵀJ)⁻¹ scaled by the reduced
 χ² when it exceeds 1. The dense-temperature slope (the exponent −1/2 of Eq. 27) is
 measured separately by a log–log fit where the dense branch dominates.
-Points whose status is not "done" never enter a fit.
+Points whose status is not "done" never enter a fit, and one fit pools one system size
+(data with different particle numbers N are refused). :func:`with_size_systematic` adds a
+measured finite-size systematic error in quadrature to the standard errors before a fit.
 """
 
 from __future__ import annotations
@@ -39,7 +41,8 @@ from scipy.optimize import least_squares
 from . import model
 from .params import DEFAULT, Parameters, save
 
-__all__ = ["Data", "load_dem", "fit", "FitResult", "dense_slope", "synthetic"]
+__all__ = ["Data", "load_dem", "fit", "FitResult", "dense_slope", "synthetic",
+           "with_size_systematic", "size_systematic_rel", "load_size_systematic"]
 
 
 @dataclass
@@ -80,7 +83,10 @@ def load_dem(paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]], *
 
     Only points with status "done" are kept (failed runs never enter a fit), and,
     unless ``include_unsettled``, only those whose steady state was detected
-    (``steady.settled``).
+    (``steady.settled``). Points of different system sizes (``metadata.N``) are refused:
+    a fit pools one N (the finite-size data under ``dem_calibration/data/finite_size``
+    would otherwise enter ``mkt dem fit dem_calibration/data`` beside the production
+    N = 2048 points).
     """
     if isinstance(paths, (str, os.PathLike)):
         paths = [paths]
@@ -93,6 +99,7 @@ def load_dem(paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]], *
         else:
             raise ValueError(f"DATA = {str(p)!r} is neither a file nor a folder")
     rows = []
+    sizes: dict[int, int] = {}
     for f in files:
         try:
             d = json.loads(f.read_text())
@@ -105,11 +112,19 @@ def load_dem(paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]], *
         if not include_unsettled and not d.get("steady", {}).get("settled", True):
             continue
         r, s = d["results"], d["state"]
+        n = d.get("metadata", {}).get("N")
+        if n is not None:
+            sizes[int(n)] = sizes.get(int(n), 0) + 1
         rows.append((s["phi"], s["e"], s["mu"], r["T_star"]["mean"], r["T_star"]["sem"],
                      r["p_star"]["mean"], r["p_star"]["sem"], r["eta"]["mean"], r["eta"]["sem"],
                      str(f)))
     if not rows:
         raise ValueError(f"no finished DEM state points found in {[str(p) for p in paths]}")
+    if len(sizes) > 1:
+        counts = ", ".join(f"{c} points at N = {n}" for n, c in sorted(sizes.items()))
+        raise ValueError(f"DATA mixes system sizes ({counts}); a fit pools one particle "
+                         f"number N: name the folders of one size (e.g. "
+                         f"dem_calibration/data/mu* dem_calibration/data/dense_*)")
     cols = list(zip(*rows))
     arr = [np.asarray(c, dtype=float) for c in cols[:9]]
     return Data(*arr, source=list(cols[9]))
@@ -355,6 +370,75 @@ def synthetic(params: Parameters, phis: Sequence[float], es: Sequence[float], mu
     p, pe = noisy(s.p_star)
     eta, etae = noisy(s.eta)
     return Data(P, E, MU, T, Te, p, pe, eta, etae, source=["synthetic"] * len(P))
+
+
+# =============================================================================
+# finite-size systematic error
+# =============================================================================
+
+_QUANTITY_ERRORS = {"T_star": "T_star_err", "p_star": "p_star_err", "eta": "eta_err"}
+
+
+def size_systematic_rel(table: Sequence[dict[str, Any]], quantity: str, phi: np.ndarray,
+                        mu: np.ndarray) -> np.ndarray:
+    """Relative finite-size systematic error of ``quantity`` at (φ, μ), from a table of
+    measured size effects (records with keys ``mu``, ``phi``, ``quantity``, ``effect_rel``,
+    ``effect_se_rel``: the effect of the fitted data's size, relative to the large-N value,
+    and its standard error, e.g. ``dem_calibration/data/finite_size/size_effect.json``).
+
+    At a table point the systematic is √(effect² + se²): the size effect, bounded below
+    by its own uncertainty (an effect measured as 0 ± 1 % counts as 1 %). Between table
+    points it is interpolated linearly in φ at each tabulated μ, then linearly in μ;
+    beyond the end points it is held constant (no extrapolation). Dimensionless."""
+    rows = [r for r in table if r["quantity"] == quantity]
+    if not rows:
+        known = sorted({r["quantity"] for r in table})
+        raise ValueError(f"size systematic: no entries for quantity = {quantity!r} "
+                         f"(the table has {known})")
+    phi, mu = np.broadcast_arrays(np.atleast_1d(np.asarray(phi, dtype=float)),
+                                  np.atleast_1d(np.asarray(mu, dtype=float)))
+    mus = np.array(sorted({float(r["mu"]) for r in rows}))
+    per_mu = []                                   # (n_mu, n_points): interpolated in phi
+    for m in mus:
+        pts = sorted((float(r["phi"]), math.hypot(r["effect_rel"], r["effect_se_rel"]))
+                     for r in rows if float(r["mu"]) == m)
+        x, y = (np.array(c) for c in zip(*pts))
+        per_mu.append(np.interp(phi, x, y))
+    per_mu = np.array(per_mu)
+    if mus.size == 1:
+        return per_mu[0]
+    mc = np.clip(mu, mus[0], mus[-1])
+    j = np.clip(np.searchsorted(mus, mc) - 1, 0, mus.size - 2)
+    w = (mc - mus[j]) / (mus[j + 1] - mus[j])
+    k = np.arange(phi.size)
+    return (1.0 - w) * per_mu[j, k] + w * per_mu[j + 1, k]
+
+
+def with_size_systematic(data: Data, table: Sequence[dict[str, Any]]) -> Data:
+    """``data`` with each standard error combined in quadrature with the finite-size
+    systematic |q|·:func:`size_systematic_rel` of its quantity (T*, p*, τ/p) at its φ and μ
+    (the same at every e: the size study has one e). Values are unchanged."""
+    kw = {k: getattr(data, k) for k in
+          ("phi", "e", "mu", "T_star", "T_star_err", "p_star", "p_star_err", "eta", "eta_err")}
+    for q, qe in _QUANTITY_ERRORS.items():
+        rel = size_systematic_rel(table, q, data.phi, data.mu)
+        kw[qe] = np.hypot(kw[qe], np.abs(kw[q]) * rel)
+    return Data(**kw, source=list(data.source))
+
+
+def load_size_systematic(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
+    """Read a size-effect table (schema ``mkt.dem.size_effect/1``, written by
+    ``dem_calibration/finite_size.py --json``)."""
+    try:
+        d = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise ValueError(f"--size-systematic = {str(path)!r}: no such file") from None
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"--size-systematic = {str(path)!r}: not valid JSON ({exc})") from None
+    if not isinstance(d, dict) or d.get("schema") != "mkt.dem.size_effect/1":
+        raise ValueError(f"--size-systematic = {str(path)!r}: not a size-effect table "
+                         f"(schema mkt.dem.size_effect/1)")
+    return d["records"]
 
 
 def write(result: FitResult, path: str | os.PathLike[str], data_source: str) -> None:

@@ -196,15 +196,25 @@ def _cmd_engine(args: argparse.Namespace) -> int:
 
 @_engine_errors
 def _cmd_fit(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from mkt import fit as fitmod
     from mkt import plots
     from mkt.params import DEFAULT, load
 
     data = fitmod.load_dem(args.data, include_unsettled=args.include_unsettled)
     start = DEFAULT if args.params is None else load(args.params)
-    result = fitmod.fit(data, start)
     print(f"{len(data)} state points, mu = {sorted(set(data.mu.tolist()))}, "
           f"e = {sorted(set(data.e.tolist()))}")
+    if args.size_systematic:
+        table = fitmod.load_size_systematic(args.size_systematic)
+        inflated = fitmod.with_size_systematic(data, table)
+        for q in ("T_star", "p_star", "eta"):
+            f = getattr(inflated, q + "_err") / getattr(data, q + "_err")
+            print(f"{q}: standard errors x {np.median(f):.2f} (median; {f.min():.2f}-{f.max():.2f}) "
+                  f"with the finite-size systematic of {args.size_systematic}")
+        data = inflated
+    result = fitmod.fit(data, start)
     print(result.summary())
     fitmod.write(result, args.out, ", ".join(map(str, args.data)))
     print(f"wrote {args.out} (turn it into the C++ dictionary with `mkt tables --params {args.out}`)")
@@ -332,6 +342,11 @@ def add_subparser(subparsers) -> None:
     q.add_argument("--params", help="starting parameter file (default: the paper's values)")
     q.add_argument("--include-unsettled", action="store_true",
                    help="also use points whose steady state was not detected")
+    q.add_argument("--size-systematic", metavar="TABLE",
+                   help="add the finite-size systematic error of this size-effect table "
+                        "(dem_calibration/data/finite_size/size_effect.json, written by "
+                        "dem_calibration/finite_size.py --json) in quadrature to the "
+                        "standard errors before fitting")
     q.set_defaults(func=_cmd_fit)
 
     q = sub.add_parser("bench", help="particle-steps per second; strain saved by steady-state "
