@@ -116,8 +116,8 @@ def test_bad_case_input(tmp_path):
         cf.write_case(tmp_path / "x", _case(n=1), prof)
     with pytest.raises(ValueError, match=r"theta = 95.0 degrees is outside"):
         cf.write_case(tmp_path / "x", _case(theta=95.0), prof)
-    with pytest.raises(ValueError, match=r"variant = 'stock'"):
-        cf.write_case(tmp_path / "x", _case(variant="stock"), prof)
+    with pytest.raises(ValueError, match=r"variant = 'bogus'"):
+        cf.write_case(tmp_path / "x", _case(variant="bogus"), prof)
     with pytest.raises(ValueError, match=r"Theta_base = -1.0 is outside"):
         cf.write_case(tmp_path / "x", _case(Theta_base=-1.0), prof)
     with pytest.raises(ValueError, match=r"n_outer = 0 is outside the valid range"):

@@ -47,10 +47,22 @@ column keeps a spurious cell velocity normal to the slope (face fluxes zero) who
 compression work p ∇·U in the Θ equation grows as 1/Δz. ``ThetaPressureGradient on`` is
 worse (a mode of period four cells in φ).
 
+Variants (:data:`VARIANTS`): ``paper`` and ``refit`` (the ChialvoSundaresan RAS model of
+platform/lib with Table I or the DEM refit; each its own lid-loaded column and Θ_base) and
+``stock`` (twoPhaseEulerFoam's own ``kineticTheory``, no mkt library, alphaMinFriction above
+every φ of the column: no friction), which always applies pPrime ∇φ only. Stock kinetic
+theory has steady uniform chute flow only at 15.7°–18.7° (e = 0.9), so it has no lid-loaded
+column of its own at 30°: the stock run is the paper's column (its lid speed, inventory and
+Θ_base, :func:`column_variant`) with the stock closures, and its BVP :func:`chute_pprime`
+with those closures (:mod:`mkt.stock`). At 30° on N = 200 (phase mean; order 1.4–2.0
+from N = 100): refit u 3.7e-5, Θ 4.2e-4, φ 5.1e-5; stock u 1.8e-4, Θ 1.26e-3 (order 1.95,
+just above 1e-3 on N = 200), φ 1.4e-4.
+
 Units SI: d = 1 mm, ρs = 2500 kg/m³.
 """
 from __future__ import annotations
 
+import functools
 import json
 import math
 import shutil
@@ -81,6 +93,11 @@ CHUTE_SET = {"h": 0.01, "theta": 25.0, "g": 9.81, "p_top": 25.0, "e": 0.9, "mu":
 """The verification state: depth 10 d (d = 1 mm, ρs = 2500 kg/m³) at 25°, lid load
 p_top = 25 Pa (the weight of ≈ 2 d of the layer), e = 0.9, μ = 0.5; Θ at the base half
 the local (zero-flux, Bagnold) value there: a colder base, Θ boundary layer."""
+
+VARIANTS = ("paper", "refit", "stock")
+"""Closures of the OpenFOAM column: the ChialvoSundaresan RAS model with the paper's
+constants or the DEM refit, or OpenFOAM's stock ``kineticTheory`` (Gidaspow viscosity and
+conductivity, Lun pressure, Carnahan–Starling g0; :mod:`mkt.stock`)."""
 
 _NOTE = "mkt: 1-D chute (python/mkt/validation/chute_foam.py)"
 
@@ -124,22 +141,75 @@ class ChuteCase:
             raise ValueError(f"n_outer = {self.n_outer!r} is outside the valid range [1, 100]")
         if not (isinstance(self.theta, (int, float)) and 0 < self.theta < 90):
             raise ValueError(f"theta = {self.theta!r} degrees is outside the valid range (0, 90)")
-        if self.variant not in ("paper", "refit"):
-            raise ValueError(f"variant = {self.variant!r} must be 'paper' or 'refit' (stock "
-                             f"kinetic theory has no steady chute flow at this angle)")
+        if self.variant not in VARIANTS:
+            raise ValueError(f"variant = {self.variant!r} must be one of {VARIANTS}")
+        if self.variant == "stock" and self.theta_pressure_gradient:
+            raise ValueError("theta_pressure_gradient = True with variant = 'stock': stock "
+                             "kineticTheory applies pPrime grad(phi) only (valid: False)")
+
+
+STOCK_GUESS_THETA = 3.0
+"""The stock BVP's first guess: an isothermal column at Θ = 3 Θ_base (:func:`isothermal_guess`;
+at 30° guesses of 2e-3, 3e-3 and 5e-3 m²/s² give the same solution to 3e-6, tol 1e-8)."""
+
+
+def column_variant(variant: str) -> str:
+    """The variant whose lid-loaded chute :func:`bvp.chute` fixes the column (lid speed,
+    solids inventory, Θ_base): the variant itself, or 'paper' for 'stock' (stock kinetic
+    theory has steady uniform chute flow only at 15.7°–18.7° for e = 0.9, so no Bagnold
+    state, no lid-loaded chute of its own at the verified angles: the stock run is the
+    paper's column — same walls, lid speed, inventory and base Θ — with stock closures)."""
+    return "paper" if variant == "stock" else variant
 
 
 def reference(c: ChuteCase, tol: float = 1e-10) -> bvp.Profile:
     """The BVP of ``c``: :func:`bvp.chute` (lid load p_top, lid shear p_top tanθ, Θ_base)
     for ``ThetaPressureGradient on``; for ``off`` :func:`chute_pprime` with the lid speed
-    and the solids inventory of that chute."""
-    mat = bvp.material(c.variant, c.e, c.mu)
-    prof = bvp.chute(mat, c.h, c.theta, c.g, p_top=c.p_top, Theta_base=c.Theta_base, tol=tol)
+    and the solids inventory of that chute. Stock: :func:`chute_pprime` with the stock
+    closures (:mod:`mkt.stock`, as :func:`bvp.local` evaluates them; pPrime = ρs Θ H′(φ),
+    Lun's H with Carnahan–Starling g0) and the lid speed and inventory of the paper's
+    chute (:func:`column_variant`), from :func:`isothermal_guess`."""
+    c.check()
+    prof = _column(column_variant(c.variant), c.e, c.mu, c.h, c.theta, c.g, c.p_top,
+                   c.Theta_base, tol)
     if c.theta_pressure_gradient:
         return prof
-    return chute_pprime(mat, c.h, c.theta, c.g, U_lid=float(prof.u[-1]),
-                        inventory_m=inventory(prof), Theta_base=c.Theta_base, guess=prof,
-                        tol=tol)
+    mat = bvp.material(c.variant, c.e, c.mu)
+    U_lid, inv = float(prof.u[-1]), inventory(prof)
+    guess = prof if c.variant != "stock" else isothermal_guess(
+        mat, c.h, c.theta, c.g, U_lid, inv, STOCK_GUESS_THETA * c.Theta_base)
+    return chute_pprime(mat, c.h, c.theta, c.g, U_lid=U_lid, inventory_m=inv,
+                        Theta_base=c.Theta_base, guess=guess, tol=tol)
+
+
+@functools.lru_cache(maxsize=16)
+def _column(variant: str, e: float, mu: float, h: float, theta: float, g: float, p_top: float,
+            Theta_base: float, tol: float) -> bvp.Profile:
+    """:func:`bvp.chute` of the column (cached: stock and the paper share it; read-only)."""
+    return bvp.chute(bvp.material(variant, e, mu), h, theta, g, p_top=p_top,
+                     Theta_base=Theta_base, tol=tol)
+
+
+def isothermal_guess(mat: bvp.Material, h: float, theta_deg: float, g: float, U_lid: float,
+                     inventory_m: float, Theta0: float, n: int = 201) -> bvp.Profile:
+    """A first guess for :func:`chute_pprime` that owes nothing to another model: Θ = Θ0
+    (m²/s²) uniform, φ(z) of the pPrime balance Θ0 H′(φ) dφ/dz = −φ g cosθ with the
+    inventory ``inventory_m`` (m; shooting on φ(0) in (φ̄, 0.95)), u linear from 0 to U_lid."""
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import brentq
+    gc = g * math.cos(math.radians(theta_deg))
+    z = np.linspace(0.0, h, n)
+
+    def column(phi0: float) -> np.ndarray:
+        r = solve_ivp(lambda _, y: -y * gc / (Theta0 * dH_dphi(mat, y)), (0.0, h), [phi0],
+                      t_eval=z, rtol=1e-10, atol=1e-12)
+        return r.y[0]
+
+    phi0 = brentq(lambda p0: float(np.trapezoid(column(p0), z)) - inventory_m,
+                  inventory_m / h, 0.95)
+    phi = column(phi0)
+    return bvp._finish("chute", mat, z, U_lid * z / h, np.full_like(z, Theta0), phi,
+                       np.full_like(z, U_lid / h), np.zeros_like(z), {"guess": "isothermal"})
 
 
 def inventory(prof: bvp.Profile) -> float:
@@ -254,8 +324,9 @@ slopeGravity
 }}
 """)
     plat = REPO / "platform" / "lib"
-    libs = " ".join(f'"{plat / x}"' for x in ("libmktKineticTheoryModels.so",
-                                               "libmktPhaseAcceleration.so"))
+    names = ("libmktPhaseAcceleration.so",) if c.variant == "stock" else (
+        "libmktKineticTheoryModels.so", "libmktPhaseAcceleration.so")
+    libs = " ".join(f'"{plat / x}"' for x in names)
     _write(case / "system" / "controlDict", f"""\
 application     twoPhaseEulerFoam;
 libs ({libs});
@@ -333,7 +404,9 @@ def gas_terms(state: dict[str, np.ndarray], prof: bvp.Profile, c: ChuteCase,
     Gamma = np.interp(zc, prof.z, prof.Gamma)
     drive = rho_s * state["phi"] * c.g * math.sin(math.radians(c.theta))
     dug = np.abs(np.diff(state["u_air"])) / (c.h / n)
-    tau_min = float(np.min(prof.tau))
+    # the smallest particle shear stress; where τ changes sign across the depth (stock: the
+    # lid holds the layer back) the largest |τ| instead
+    tau_min = float(np.min(prof.tau)) if np.all(prof.tau > 0) else float(np.max(np.abs(prof.tau)))
     return {"drag_force_over_weight": float(np.max(K * slip / drive)),
             "drag_damping_over_dissipation": float(np.max(3 * K * state["Theta"] / Gamma)),
             "gas_stress_over_tau": float(MU_GAS * np.max(dug, initial=0.0) / tau_min),
@@ -354,7 +427,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                 end_time: float | dict[int, float] = 4.0, delta_t: float = 2e-3,
                 workdir: Path | None = None, progress: bool = True,
                 n_outer: int = 2, tol: float = 1e-10,
-                theta: float | None = None) -> dict[str, Any]:
+                theta: float | None = None, nice: int = 10) -> dict[str, Any]:
     """Run the 1-D OpenFOAM chute of :data:`CHUTE_SET` on meshes ``ns``; errors against
     the BVP (max over cells |f_OpenFOAM − f_BVP| / max |f_BVP|, f = u, Θ, φ).
 
@@ -367,9 +440,12 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
     alternates between two states from one step to the next (amplitude ~1e-3 in Θ next
     to the base on N = 25), so the last two written states are of opposite phases; the
     steadiness is their difference, ``err_phase_mean`` the difference of their mean.
+    ``variant`` 'stock': stock kineticTheory on the paper's column (:func:`column_variant`:
+    its lid speed, inventory and Θ_base; BVP :func:`chute_pprime` with the stock closures).
+    ``nice``: the niceness the OpenFOAM programs run at.
     """
     s = CHUTE_SET if theta is None else dict(CHUTE_SET, theta=float(theta))
-    mat = bvp.material(variant, s["e"], s["mu"])
+    mat = bvp.material(column_variant(variant), s["e"], s["mu"])
     loc = bvp.chute_local(mat, s["h"], s["theta"], s["g"], s["p_top"])
     Tb = s["theta_base_factor"] * float(loc.Theta[0])
     workdir = Path(workdir or REPO / "runs" / "validation" / f"chute1D_theta{s['theta']:g}")
@@ -392,7 +468,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                           f"_outer{n_outer}_n{n}")
         t0 = time.monotonic()
         write_case(case, c, prof, initial)
-        wall = foam1d.run_case(case)
+        wall = foam1d.run_case(case, nice=nice)
         st = foam1d.read_state(case)
         zc = (np.arange(int(n)) + 0.5) * s["h"] / int(n)
         initial = {"z": zc, "u": st["u"], "Theta": st["Theta"], "phi": st["phi"]}
@@ -413,9 +489,15 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
         for r, o in zip(rows, orders):
             r.setdefault("order", {})[q] = o
     tpg = "on" if theta_pressure_gradient else "off"
-    return {"label": f"{variant}, ThetaPressureGradient {tpg} (BVP "
-                     f"{'bvp.chute' if theta_pressure_gradient else 'chute_pprime'}), "
-                     f"nOuterCorrectors {rows[0]['n_outer'] if rows else '?'}",
+    label = (f"{variant}, ThetaPressureGradient {tpg} (BVP "
+             f"{'bvp.chute' if theta_pressure_gradient else 'chute_pprime'}), "
+             f"nOuterCorrectors {rows[0]['n_outer'] if rows else '?'}")
+    if variant == "stock":
+        label = (f"stock kineticTheory (BVP chute_pprime, mkt.stock closures; the paper's "
+                 f"column), nOuterCorrectors {rows[0]['n_outer'] if rows else '?'}")
+    if theta is not None:
+        label += f", theta {s['theta']:g} deg"
+    return {"label": label, "column": column_variant(variant),
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
             "set": s, "Theta_base": Tb, "U_lid": float(prof.u[-1]),
             "inventory": inventory(prof), "end_time": end_time, "delta_t": delta_t,
@@ -443,8 +525,32 @@ def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> 
     atomic_write_text(path, json.dumps(data, indent=1) + "\n")
 
 
+def _series_key(s: dict[str, Any]) -> tuple:
+    return (s["variant"], s["set"]["theta"], s["rows"][0].get("n_outer", 1) if s["rows"] else None,
+            s["theta_pressure_gradient"])
+
+
+def merge_series(new: list[dict[str, Any]], path: Path = CONVERGENCE) -> dict[str, Any]:
+    """Put ``new`` into the committed table: a series of the same variant, angle,
+    nOuterCorrectors and normal balance is replaced in place, others are appended; every
+    other series is kept as it is. Each new series gets its ``created`` time."""
+    from datetime import datetime, timezone
+    conv = load_convergence(path)
+    series = list(conv.get("series", []))
+    for s in new:
+        s = dict(s, created=datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"))
+        keys = [_series_key(x) for x in series]
+        if _series_key(s) in keys:
+            series[keys.index(_series_key(s))] = s
+        else:
+            series.append(s)
+    save_convergence(series, path)
+    return load_convergence(path)
+
+
 def convergence_records(conv: dict[str, Any]) -> list[Record]:
-    """The OpenFOAM-vs-BVP errors as records (case 'chute', model 'openfoam-<variant>',
+    """The OpenFOAM-vs-BVP errors as records (case 'chute', model 'openfoam-<variant>'
+    with <variant> paper, refit or stock (state 'column' 'paper': the column it runs),
     quantities 'u_vs_bvp', 'Theta_vs_bvp', 'phi_vs_bvp'; dem = None, prediction =
     rel_error = the difference of the mean of the last two written states where recorded
     (state 'phase_mean' true), else of the last one)."""
@@ -459,6 +565,8 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
                          "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off",
                          "nOuterCorrectors": r.get("n_outer", 1),
                          "phase_mean": "err_phase_mean" in r}
+                if s.get("column", s["variant"]) != s["variant"]:
+                    state["column"] = s["column"]       # stock: the paper's column
                 e = r.get("err_phase_mean", r["err"])[q]
                 recs.append(Record(CASE, f"openfoam-{s['variant']}", f"{q}_vs_bvp", state,
                                    None, None, e, e))
@@ -466,54 +574,74 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
 
 
 def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
-    """Left: the differences against N (of the mean of the last two written states where
-    recorded, log–log, slope −2 for reference); right: the profiles of the coarsest and
-    finest mesh of the last series over its BVP's (profiles as the last written state)."""
+    """Left: the differences against N of every series (of the mean of the last two
+    written states where recorded, log–log, slope −2 for reference; colour per series,
+    marker per quantity). Right, one row per variant: the profiles of the coarsest and
+    finest mesh of that variant's last series over its BVP's (profiles as the last
+    written state)."""
+    from matplotlib.lines import Line2D
     from . import flow_data
     plt = flow_data.pyplot()
-    fig, ax = plt.subplots(1, 4, figsize=(13, 3.8), gridspec_kw={"wspace": 0.35})
-    colours = {"u": "C0", "Theta": "C1", "phi": "C2"}
     series = conv.get("series", [])
+    last = {}                           # variant -> its last series (the profile rows)
+    for s in series:
+        if s["rows"]:
+            last[s["variant"]] = s
+    rows = [last[v] for v in VARIANTS if v in last] or [None]
+    fig = plt.figure(figsize=(14, 3.2 * len(rows) + 0.8))
+    gs = fig.add_gridspec(len(rows), 4, wspace=0.35, hspace=0.45)
+    ax0 = fig.add_subplot(gs[:, 0])
+    marks = {"u": "o", "Theta": "s", "phi": "^"}
+    handles = []
     for k, s in enumerate(series):
-        lab = (f"{s['variant']} {s['set']['theta']:g}°, nOuter "
-               f"{s['rows'][0].get('n_outer', 1)}" if s["rows"] else "")
+        if not s["rows"]:
+            continue
+        col = f"C{k}"
         ns = [r["n"] for r in s["rows"]]
-        for q, mk in (("u", "o"), ("Theta", "s"), ("phi", "^")):
-            ax[0].loglog(ns, [r.get("err_phase_mean", r["err"])[q] for r in s["rows"]],
-                         mk + ("-", "--", ":")[k % 3],
-                         color=colours[q], label=f"{lab}: {q}")
+        for q, mk in marks.items():
+            ax0.loglog(ns, [r.get("err_phase_mean", r["err"])[q] for r in s["rows"]],
+                       mk + "-", color=col, ms=4, lw=1)
+        handles.append(Line2D([], [], color=col, label=f"{s['variant']} {s['set']['theta']:g}°, "
+                              f"nOuter {s['rows'][0].get('n_outer', 1)}"))
+    handles += [Line2D([], [], color="k", marker=mk, ls="none", label=q) for q, mk in marks.items()]
     if series and series[-1]["rows"]:
         s = series[-1]
         ns = [r["n"] for r in s["rows"]]
         n0 = np.array([ns[0], ns[-1]], dtype=float)
-        ax[0].loglog(n0, s["rows"][0]["err"]["Theta"] * (n0 / n0[0]) ** -2, "k:",
-                     label="slope −2")
+        ax0.loglog(n0, s["rows"][0]["err"]["Theta"] * (n0 / n0[0]) ** -2, "k:")
+        handles.append(Line2D([], [], color="k", ls=":", label="slope −2"))
+    ax0.axhline(1e-3, color="grey", lw=0.8)
+    allns = sorted({r["n"] for s in series for r in s["rows"]})
+    if allns:
+        from matplotlib.ticker import NullFormatter
+        ax0.set_xticks(allns)
+        ax0.set_xticklabels([str(n) for n in allns])
+        ax0.xaxis.set_minor_formatter(NullFormatter())
+    ax0.set_xlabel("cells across the depth N")
+    ax0.set_ylabel("max |OpenFOAM − BVP| / max |BVP| (phase mean)")
+    ax0.legend(handles=handles, fontsize=6)
+    for i, s in enumerate(rows):
+        if s is None:
+            break
+        ax = [fig.add_subplot(gs[i, j]) for j in (1, 2, 3)]
         b = s["bvp"]
         z = np.array(b["z"]) / 1e-3
-        for a, q, xl in zip(ax[1:], ("u", "Theta", "phi"), ("u (m/s)", "Θ (m²/s²)", "φ")):
-            a.plot(b[q], z, "-", color="k", lw=1, label="BVP (chute_pprime)")
+        name = "stock kineticTheory" if s["variant"] == "stock" else s["variant"]
+        for a, q, xl in zip(ax, ("u", "Theta", "phi"), ("u (m/s)", "Θ (m²/s²)", "φ")):
+            a.plot(b[q], z, "-", color="k", lw=1, label=f"BVP chute_pprime ({name})")
             for r in (s["rows"][0], s["rows"][-1]):
                 n = r["n"]
                 zc = (np.arange(n) + 0.5) * s["set"]["h"] / n / 1e-3
                 a.plot(r["profile"][q], zc, "." if n > 60 else "o", ms=2 if n > 60 else 3,
                        label=f"OpenFOAM N = {n} (nOuter {r.get('n_outer', 1)})")
             a.set_xlabel(xl)
-    ax[0].axhline(1e-3, color="grey", lw=0.8)
-    allns = sorted({r["n"] for s in conv.get("series", []) for r in s["rows"]})
-    if allns:
-        from matplotlib.ticker import NullFormatter
-        ax[0].set_xticks(allns)
-        ax[0].set_xticklabels([str(n) for n in allns])
-        ax[0].xaxis.set_minor_formatter(NullFormatter())
-    ax[0].set_xlabel("cells across the depth N")
-    ax[0].set_ylabel("max |OpenFOAM − BVP| / max |BVP| (phase mean)")
-    ax[0].legend(fontsize=6)
-    ax[1].set_ylabel("z / d")
-    ax[1].legend(fontsize=6)
-    st = conv["series"][-1]["set"] if conv.get("series") else CHUTE_SET
-    fig.suptitle(f"1-D chute under a rough lid (θ = {st['theta']:g}°, h = {st['h'] / 1e-3:g} d, "
-                 f"p_top = {st['p_top']:g} Pa, e = {st['e']:g}, μ = {st['mu']:g}, fixed Θ base): "
-                 "OpenFOAM vs the mkt.model BVP", fontsize=9)
+        ax[0].set_ylabel("z / d")
+        ax[0].legend(fontsize=6)
+        ax[1].set_title(f"{name}, θ = {s['set']['theta']:g}°", fontsize=8)
+    st = rows[0]["set"] if rows[0] is not None else CHUTE_SET
+    fig.suptitle(f"1-D chute under a rough lid (h = {st['h'] / 1e-3:g} d, "
+                 f"p_top = {st['p_top']:g} Pa, e = {st['e']:g}, μ = {st['mu']:g}, fixed Θ base; "
+                 "stock: the paper's column): OpenFOAM vs the mkt.model BVP", fontsize=9)
     out = save_figure(fig, path)
     plt.close(fig)
     return out
@@ -527,18 +655,31 @@ SERIES = (
     {"theta": 30.0, "n_outer": 1, "ns": (25, 50, 100, 200),
      "end_time": {25: 3.0, 50: 3.0, 100: 2.0, 200: 1.5}, "tol": 1e-8},
 )
-"""The committed series: angle, nOuterCorrectors, meshes, simulated time per mesh (s) and
-the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10)."""
+"""The committed series of the paper's constants: angle, nOuterCorrectors, meshes, simulated
+time per mesh (s) and the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10)."""
+
+VARIANT_SERIES = {"paper": SERIES, "refit": (dict(SERIES[2], tol=1e-7),), "stock": (SERIES[2],)}
+"""The series per variant: refit and stock at 30° only (the angle verified with the paper's
+constants), with the same meshes and times; BVP tolerance 1e-8, refit 1e-7 (with 1e-8 its
+:func:`chute_pprime` exceeds 100 000 nodes; 1e-6 and 1e-7 differ by 1.2e-5 in Θ, 7e-7 in u,
+3e-7 in φ)."""
 
 
-def run_series(progress: bool = True, variants: tuple[str, ...] = ("paper",)) -> dict[str, Any]:
-    """Run :func:`verify_foam` for ``variants`` and each entry of :data:`SERIES` and commit
-    the table to :data:`CONVERGENCE` (``mkt validate run chute``; ~30 min on two loaded
-    cores). The committed 25° nOuterCorrectors 1 series was written every 0.25 s (125, 125,
-    250, 500 steps); this writes every odd number of steps."""
-    series = [verify_foam(ns=cfg["ns"], variant=v, end_time=cfg["end_time"],
-                          progress=progress, n_outer=cfg["n_outer"], tol=cfg["tol"],
-                          theta=cfg["theta"])
-              for v in variants for cfg in SERIES]
-    save_convergence(series)
+def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
+               workdir: Path | None = None, nice: int = 10) -> dict[str, Any]:
+    """Run :func:`verify_foam` for ``variants`` and their entries of :data:`VARIANT_SERIES`,
+    merging each finished series into :data:`CONVERGENCE` (:func:`merge_series`;
+    ``mkt validate run chute``; ~35 min on two loaded cores). The committed 25°
+    nOuterCorrectors 1 series was written every 0.25 s (125, 125, 250, 500 steps); this
+    writes every odd number of steps."""
+    for v in variants:
+        if v not in VARIANT_SERIES:
+            raise ValueError(f"variants: {v!r} must be one of {tuple(VARIANT_SERIES)}")
+    for v in variants:
+        for cfg in VARIANT_SERIES[v]:
+            wd = None if workdir is None else Path(workdir) / f"chute1D_theta{cfg['theta']:g}"
+            merge_series([verify_foam(ns=cfg["ns"], variant=v, end_time=cfg["end_time"],
+                                      progress=progress, n_outer=cfg["n_outer"],
+                                      tol=cfg["tol"], theta=cfg["theta"], workdir=wd,
+                                      nice=nice)])
     return load_convergence()
