@@ -56,7 +56,7 @@ column of its own at 30°: the stock run is the paper's column (its lid speed, i
 Θ_base, :func:`column_variant`) with the stock closures, and its BVP :func:`chute_pprime`
 with those closures (:mod:`mkt.stock`). At 30° on N = 200 (phase mean; order 1.4–2.0
 from N = 100): refit u 3.7e-5, Θ 4.2e-4, φ 5.1e-5; stock u 1.8e-4, Θ 1.26e-3 (order 1.95,
-just above 1e-3 on N = 200), φ 1.4e-4.
+just above 1e-3), φ 1.4e-4, and on N = 400 u 6.5e-5, Θ 3.2e-4, φ 6.3e-5.
 
 Units SI: d = 1 mm, ρs = 2500 kg/m³.
 """
@@ -658,11 +658,13 @@ SERIES = (
 """The committed series of the paper's constants: angle, nOuterCorrectors, meshes, simulated
 time per mesh (s) and the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10)."""
 
-VARIANT_SERIES = {"paper": SERIES, "refit": (dict(SERIES[2], tol=1e-7),), "stock": (SERIES[2],)}
+VARIANT_SERIES = {"paper": SERIES, "refit": (dict(SERIES[2], tol=1e-7),),
+                  "stock": (dict(SERIES[2], ns=(25, 50, 100, 200, 400),
+                                 end_time={**SERIES[2]["end_time"], 400: 1.5}),)}
 """The series per variant: refit and stock at 30° only (the angle verified with the paper's
 constants), with the same meshes and times; BVP tolerance 1e-8, refit 1e-7 (with 1e-8 its
 :func:`chute_pprime` exceeds 100 000 nodes; 1e-6 and 1e-7 differ by 1.2e-5 in Θ, 7e-7 in u,
-3e-7 in φ)."""
+3e-7 in φ); stock also on N = 400 (its Θ difference on N = 200 is 1.26e-3)."""
 
 
 def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
