@@ -258,7 +258,8 @@ def test_split_phase_invariance_first_steps(tmp_path):
         # known and open (docs/cpp.md): the stated tolerance was measured on the split
         # bed without enduring-contact friction; with the Johnson-Jackson stress on the
         # summed fraction (from phi = 0.5, as the one-phase bed) 10 steps gave sum alpha
-        # 3.0e-5, dp 3.6e-6, Theta in the bed 1e-3
+        # 3.0e-5, dp 3.6e-6, Theta in the bed 1e-3 with nAlphaSubCycles 2, and 8.4e-6,
+        # 1.2e-6, 1.8e-4 with 1 (within it up to 5 steps)
         pytest.xfail(f"split invariance outside the stated tolerance: {res['vs_one_phase_multiphase'][0]}")
 
 
@@ -267,7 +268,8 @@ def test_binary_bed_short_run_and_report(tmp_path):
     """binaryFluidisedBed for 0.02 s through `mkt case run`, then the N-phase report:
     each solid phase's volume kept to a gross-error bound of 1e-4 (set after measuring:
     reactingMultiphaseEulerFoam itself loses 7.6e-6 of the one-phase bed's solids
-    volume over these 100 steps, reactingTwoPhaseEulerFoam 1.5e-7; the binary bed 1.2e-5),
+    volume over these 100 steps, reactingTwoPhaseEulerFoam 1.5e-7; the binary bed 1.2e-5;
+    all measured with 2 alpha sub-cycles, the tutorials now have 1),
     Θ finite and >= 0, the segregation index finite and small (the bed starts well
     mixed: S(0) = 0 exactly, both phases filling the same cells). ~1 min."""
     from mkt.cases.multiphase import multiphase_report

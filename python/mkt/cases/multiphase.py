@@ -35,7 +35,7 @@ from .. import foam
 
 __all__ = ["SPLIT_PHASES", "BINARY_PHASES", "one_phase_multiphase_case", "split_invariance",
            "segregation_index", "phase_profiles", "split_johnson_jackson", "check_split_friction",
-           "split_statistics"]
+           "split_statistics", "check_alpha_subcycles"]
 
 SPLIT_PHASES = ("particles1", "particles2")
 """The two identical granular phases of tutorials/multiphaseFluidisedBed."""
@@ -50,12 +50,40 @@ def _replace_once(path: Path, old: str, new: str) -> None:
     path.write_text(text.replace(old, new))
 
 
+def check_alpha_subcycles(case: Path) -> int:
+    """``nAlphaSubCycles`` of a reactingMultiphaseEulerFoam case (``system/fvSolution``);
+    ValueError unless it is 1.
+
+    Why: v1912's ``multiphaseSystem::solve`` sub-cycles the phase fractions with a bare
+    ``subCycleTime`` (no ``subCycleField``), so after the sub-cycles α.oldTime() is the
+    value at the start of the last sub-cycle, not at the start of the time step. Every
+    PIMPLE outer corrector after the first then integrates the α equations from the
+    previous corrector's result instead of from the old time: α advances about
+    nOuterCorrectors·Δt per time step while the momentum advances Δt, and the ddt terms
+    that use α.oldTime() are wrong. (twoPhaseSystem uses ``subCycle<volScalarField>``,
+    which restores the old time: the two-phase beds are not affected.) Measured on the
+    one-phase bed (docs/cpp.md, "The N-phase family"): with 2 sub-cycles it plugs
+    against the outlet, with 1 it does not."""
+    text = (Path(case) / "system" / "fvSolution").read_text()
+    found = re.findall(r"^\s*nAlphaSubCycles\s+(\d+)\s*;", text, re.M)
+    if len(found) != 1:
+        raise ValueError(f"{case}/system/fvSolution: expected one nAlphaSubCycles entry, "
+                         f"found {len(found)}")
+    n = int(found[0])
+    if n != 1:
+        raise ValueError(f"{case}/system/fvSolution: nAlphaSubCycles = {n}; reactingMultiphase"
+                         "EulerFoam v1912 needs 1 (its alpha sub-cycling leaves alpha.oldTime() "
+                         "at the last sub-cycle: mkt.cases.multiphase.check_alpha_subcycles)")
+    return n
+
+
 def one_phase_multiphase_case(reacting_bed: Path, dest: Path) -> Path:
     """``reactingFluidisedBed`` made a case of reactingMultiphaseEulerFoam with its one
     granular phase ``particles``: basicMultiphaseSystem (the same phase-system stack),
     no interface compression, ``continuousPhase air``, the N-phase library, no
-    ``implicitPhasePressure`` (not used by the N-phase alpha solver) — the edits that
-    make multiphaseFluidisedBed, without the split."""
+    ``implicitPhasePressure`` (not used by the N-phase alpha solver), ``nAlphaSubCycles 1``
+    (:func:`check_alpha_subcycles`) — the edits that make multiphaseFluidisedBed, without
+    the split."""
     shutil.copytree(reacting_bed, dest, ignore=shutil.ignore_patterns(
         "processor*", "log.*", "polyMesh", "postProcessing", "[1-9]*", "0.[0-9]*"))
     c = dest / "constant"
@@ -69,6 +97,9 @@ def one_phase_multiphase_case(reacting_bed: Path, dest: Path) -> Path:
     _replace_once(s / "controlDict", '"libmktReactingKineticTheoryModels.so"',
                   '"libmktMultiphaseKineticTheoryModels.so"')
     _replace_once(s / "fvSolution", "        implicitPhasePressure yes;\n", "")
+    _replace_once(s / "fvSolution", "        nAlphaSubCycles 2;\n",
+                  "        nAlphaSubCycles 1;\n")
+    check_alpha_subcycles(dest)
     return dest
 
 
@@ -436,6 +467,7 @@ def run_split_check(work: Path, end_time: float = 0.002, write_interval: float =
     # compare like with like: the split bed's Johnson-Jackson stress is the one-phase
     # bed's on the summed fraction (each phase's stock model sees its own alpha)
     check_split_friction(TUTORIALS / "reactingFluidisedBed", TUTORIALS / "multiphaseFluidisedBed")
+    check_alpha_subcycles(TUTORIALS / "multiphaseFluidisedBed")
     run_case("reactingFluidisedBed", work / "reacting", end_time=end_time,
              write_interval=write_interval, progress=progress)
     run_case("multiphaseFluidisedBed", work / "split", end_time=end_time,
