@@ -13,7 +13,10 @@ walls) and the initial volume per phase is the closed form of setFieldsDict's bo
 α0 × 0.15 m × 0.5 m × 0.02 m. In the first outer corrector of the first step the
 dilatation rates are not yet known, so that corrector's α is off by ~1e-5; a solver
 that restarts each corrector from the old time discards it, one that re-integrates
-keeps it. Negative control: the same bed with ``nAlphaSubCycles 2`` keeps the error.
+keeps it. Negative control: the same bed with one outer corrector (nothing to discard
+the first corrector's error) keeps it. ``nAlphaSubCycles 2`` with the tutorials'
+``nOuterCorrectors 3``, measured to keep the error as well (+2.73e-5), is refused by the
+library (``mkt::continuousPhase::checkAlphaSubCycles``: a FatalIOError naming the keyword).
 """
 from __future__ import annotations
 
@@ -47,22 +50,27 @@ def test_the_multiphase_cases_do_not_sub_cycle_alpha(tmp_path):
         check_alpha_subcycles(TUTORIALS / "reactingFluidisedBed")
 
 
-def _split_bed(dest: Path, n_sub: int) -> Path:
+def _split_bed(dest: Path, n_sub: int, n_outer: int = 3, expect_ok: bool = True):
     shutil.copytree(TUTORIALS / "multiphaseFluidisedBed", dest,
                     ignore=shutil.ignore_patterns("processor*", "log.*", "polyMesh",
                                                   "postProcessing"))
     fv = dest / "system" / "fvSolution"
-    fv.write_text(re.sub(r"^(\s*nAlphaSubCycles\s+)\d+;", rf"\g<1>{n_sub};", fv.read_text(),
-                         flags=re.M))
+    text = re.sub(r"^(\s*nAlphaSubCycles\s+)\d+;", rf"\g<1>{n_sub};", fv.read_text(),
+                  flags=re.M)
+    text, n = re.subn(r"^(\s*nOuterCorrectors\s+)\d+;", rf"\g<1>{n_outer};", text, flags=re.M)
+    assert n == 1
+    fv.write_text(text)
     run(dest, ["blockMesh"], "log.blockMesh")
     for orig in (dest / "0").glob("alpha.*.orig"):
         shutil.copy(orig, orig.with_suffix(""))
     run(dest, ["setFields"], "log.setFields")
     set_control(dest, end_time=5 * DELTA_T,
                 libs=[str(PLATFORM_LIB / "libmktMultiphaseKineticTheoryModels.so")])
-    proc = run(dest, ["reactingMultiphaseEulerFoam"], "log.solver")
-    assert solver_ok(proc.stdout)
-    return dest
+    proc = run(dest, ["reactingMultiphaseEulerFoam"], "log.solver", check=False)
+    if expect_ok:
+        assert solver_ok(proc.stdout)
+        return dest
+    return proc
 
 
 def _volume_error(case: Path) -> dict[str, float]:
@@ -80,14 +88,26 @@ def _volume_error(case: Path) -> dict[str, float]:
 
 
 @pytest.mark.openfoam
-def test_split_bed_conserves_each_phase_without_sub_cycles_and_not_with(tmp_path):
+def test_split_bed_conserves_each_phase_without_sub_cycles_and_not_with_one_corrector(tmp_path):
     """multiphaseFluidisedBed, 5 steps from the packed start: with the tutorial's
-    nAlphaSubCycles 1 each phase's volume is kept to 1e-6 (measured -4.2e-8); with 2
-    (negative control) the first corrector's error stays (measured +2.73e-5, the same as
-    the one-phase bed's) — the sign that the later correctors did not restart from the
-    old time. ~5 s."""
+    nAlphaSubCycles 1 (3 outer correctors) each phase's volume is kept to 1e-6 (measured
+    -4.2e-8); with one outer corrector (negative control) the first corrector's error
+    stays (> 1e-5). ~5 s."""
     ok = _volume_error(_split_bed(tmp_path / "sub1", 1))
-    bad = _volume_error(_split_bed(tmp_path / "sub2", 2))
+    bad = _volume_error(_split_bed(tmp_path / "outer1", 1, n_outer=1))
     for k in SPLIT_PHASES:
         assert abs(ok[k]) < 1e-6, (k, ok, bad)
         assert bad[k] > 1e-5, (k, ok, bad)
+
+
+@pytest.mark.openfoam
+def test_sub_cycling_with_outer_correctors_is_refused(tmp_path):
+    """nAlphaSubCycles 2 with nOuterCorrectors 3: a FatalIOError naming the keyword and
+    the valid setting, before the first step; with one outer corrector 2 sub-cycles run."""
+    proc = _split_bed(tmp_path / "sub2", 2, expect_ok=False)
+    out = (proc.stdout or "") + (proc.stderr or "")
+    assert proc.returncode != 0
+    assert "FOAM FATAL IO ERROR" in out and "nAlphaSubCycles 2 with PIMPLE nOuterCorrectors 3" in out
+    assert "Valid: nAlphaSubCycles 1" in out and "fvSolution" in out
+    assert "Starting time loop" not in out
+    _split_bed(tmp_path / "sub2outer1", 2, n_outer=1)

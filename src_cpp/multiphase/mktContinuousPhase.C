@@ -110,6 +110,45 @@ Foam::word Foam::mkt::continuousPhase::RASModelName
 }
 
 
+void Foam::mkt::continuousPhase::checkAlphaSubCycles(const fvMesh& mesh)
+{
+    // v1912's multiphaseSystem::solve sub-cycles the phase fractions with a
+    // bare subCycleTime (twoPhaseSystem uses subCycle<volScalarField>, which
+    // restores the old-time fields): after the sub-cycles alpha.oldTime() is
+    // the value at the start of the last sub-cycle, so every further PIMPLE
+    // outer corrector integrates alpha from the previous corrector's result
+    // and alpha advances about nOuterCorrectors*deltaT per time step. With
+    // one outer corrector, or one sub-cycle, nothing is lost (docs/cpp.md,
+    // "The N-phase family"; tests/test_multiphase_alpha_subcycles.py).
+    // The solver's own lookup (solverDict("alpha"), regular expressions
+    // such as "alpha.*" matching); a case without it (the closures'
+    // evaluator) has nothing to check
+    const dictionary solvers(mesh.solutionDict().subOrEmptyDict("solvers"));
+    const entry* ePtr = solvers.findEntry("alpha", keyType::REGEX);
+    if (!ePtr || !ePtr->isDict())
+    {
+        return;
+    }
+    const dictionary& alphaControls = ePtr->dict();
+    const label nSub =
+        alphaControls.getOrDefault<label>("nAlphaSubCycles", 1);
+    const label nOuter =
+        mesh.solutionDict().subOrEmptyDict("PIMPLE")
+       .getOrDefault<label>("nOuterCorrectors", 1);
+    if (nSub > 1 && nOuter > 1)
+    {
+        FatalIOErrorInFunction(alphaControls)
+            << "nAlphaSubCycles " << nSub << " with PIMPLE nOuterCorrectors "
+            << nOuter << ": reactingMultiphaseEulerFoam (v1912) does not "
+            << "restore alpha.oldTime() after sub-cycling, so each outer "
+            << "corrector after the first advances the phase fractions again "
+            << "(about nOuterCorrectors*deltaT per step). Valid: "
+            << "nAlphaSubCycles 1 (or nOuterCorrectors 1)"
+            << exit(FatalIOError);
+    }
+}
+
+
 bool Foam::mkt::continuousPhase::isGranularModel(const word& RASModel)
 {
     return
@@ -196,6 +235,8 @@ Foam::mkt::continuousPhase::continuousPhase
             "or liquid the granular phase " + phase.name() + " is in"
         );
     }
+
+    checkAlphaSubCycles(phase.mesh());
 }
 
 

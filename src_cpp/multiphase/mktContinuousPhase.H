@@ -37,7 +37,10 @@ Description
     continuousPhase): missing; not one of the phases of phaseProperties; the
     granular phase itself; a phase that is itself granular (its
     turbulenceProperties.<phase> selects the RAS model ChialvoSundaresan,
-    kineticTheory or phasePressure).
+    kineticTheory or phasePressure). Also refused (a FatalIOError naming
+    nAlphaSubCycles in system/fvSolution): nAlphaSubCycles > 1 together with
+    PIMPLE nOuterCorrectors > 1, which v1912's multiphaseSystem integrates
+    wrongly (it does not restore alpha.oldTime() after sub-cycling).
 
     Provides what the granular-temperature equation takes from the gas:
       - K(): the drag coefficient of the pair (granular phase, continuous
@@ -104,6 +107,10 @@ public:
 
         //- Is the RAS model one of a granular phase
         static bool isGranularModel(const word& RASModel);
+
+        //- FatalIOError for nAlphaSubCycles > 1 with nOuterCorrectors > 1
+        //  (v1912's multiphaseSystem does not restore alpha.oldTime())
+        static void checkAlphaSubCycles(const fvMesh& mesh);
 
 
     // Constructors
