@@ -60,17 +60,25 @@ def test_no_results_at_all(tmp_path, capsys):
 
 
 def test_json_table_from_the_committed_data(tmp_path):
-    """--json writes one record per point and quantity measured at >= 2 sizes; a two-size
-    record's effect is the closed form (q_small - q_large)/q_large of its own values, and
-    the table loads as `mkt dem fit --size-systematic` reads it."""
+    """--json writes one record per point and quantity measured at >= 2 sizes. With the
+    N = 2048 and 8192 data only (the N = 32768 folder left out), every record's effect is
+    the closed form (q_2048 - q_8192)/q_8192 of its own values and error
+    hypot(s_2048, s_8192)/q_8192; with all three the records carry the a/N fit. The
+    table loads as `mkt dem fit --size-systematic` reads it."""
     from mkt import fit
-    out = tmp_path / "size_effect.json"
-    assert fs.main(["--json", str(out)]) == 0
-    recs = fit.load_size_systematic(out)
-    assert len(recs) >= 18 and {r["quantity"] for r in recs} == set(fs.QUANTITIES)
+    data = _PATH.parent / "data" / "finite_size"
+    two = tmp_path / "two.json"
+    assert fs.main(["--json", str(two), str(data / "N2048"), str(data / "N8192"),
+                    str(tmp_path / "none")]) == 0
+    recs = fit.load_size_systematic(two)
+    assert len(recs) == 18 and {r["quantity"] for r in recs} == set(fs.QUANTITIES)
     for r in recs:
-        assert r["sizes"][0] == 2048 and len(r["sizes"]) >= 2
-        if len(r["sizes"]) == 2:
-            v = r["values"]
-            assert r["effect_rel"] == pytest.approx((v[0] - v[1]) / v[1], rel=1e-12)
+        assert r["sizes"] == [2048, 8192]
+        (q0, q1), (s0, s1) = r["values"], r["sems"]
+        assert r["effect_rel"] == pytest.approx((q0 - q1) / q1, rel=1e-12)
+        assert r["effect_se_rel"] == pytest.approx(np.hypot(s0, s1) / q1, rel=1e-12)
+    three = tmp_path / "three.json"
+    assert fs.main(["--json", str(three)]) == 0
+    assert all(r["sizes"] == [2048, 8192, 32768] and "a/N fit" in r["method"]
+               for r in fit.load_size_systematic(three))
     assert fs.main(["--json"]) == 2
