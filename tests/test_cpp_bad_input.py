@@ -65,6 +65,8 @@ CASES = [
      "phicTable"),
     ("phicTable_zero", _ras(OK + "        phicTable (0 0.613 0.596 0.587 0.581);\n"),
      "phicTable"),
+    ("phicTable_at_phif_plus_deltaPhiReg",
+     _ras(OK + "        phicTable (0.636 0.613 0.491 0.587 0.581);\n"), "phicTable"),
     ("etasTable_negative",
      _ras(OK + "        etasTable (0.105 -0.268 0.357 0.382 0.405);\n"), "etasTable"),
     ("deltaPhiReg_too_large", _ras(OK + "        deltaPhiReg 0.7;\n"), "deltaPhiReg"),

@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .params import DEFAULT, Parameters
+from .params import PHIF_TORQUATO as _PHIF_TORQUATO
 
 Array = NDArray[np.float64]
 
@@ -494,8 +495,9 @@ def _check_shear_correction(shearCorrection: str) -> None:
         raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
                          f"{', '.join(SHEAR_CORRECTIONS)}")
 
-PHIF_TORQUATO = 0.49
-"""φf of Torquato's g0, Eq. (12): the unsheared (isotropic) limit of g0 under shearRatio."""
+PHIF_TORQUATO = _PHIF_TORQUATO
+"""φf of Torquato's g0, Eq. (12): the unsheared (isotropic) limit of g0 under shearRatio
+(defined in :mod:`mkt.params`, which refuses a phicTable node at or below it)."""
 
 
 def shear_ratio_weight(r: ArrayLike) -> Array:

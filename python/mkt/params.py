@@ -28,6 +28,10 @@ from .fileio import atomic_write_text
 __all__ = ["Parameters", "DEFAULT", "load", "save"]
 
 _TABLE_KEYS = ("muTable", "phicTable", "etasTable")
+
+#: Torquato's freezing point phif of Eq. (12) (also mkt.model.PHIF_TORQUATO; the C++
+#: ChialvoSundaresanClosures::phifTorquato): phicTable must lie above it.
+PHIF_TORQUATO = 0.49
 _EXTRAPOLATION = ("error", "clamp")
 
 
@@ -131,6 +135,14 @@ class Parameters:
             raise ValueError(
                 f"deltaPhiReg = {self.deltaPhiReg} must be in (0, min(phicTable) = {min(phic)})"
             )
+        lim = PHIF_TORQUATO + self.deltaPhiReg
+        for i, v in enumerate(phic):
+            if not v > lim:
+                raise ValueError(
+                    f"phicTable[{i}] = {v} must be > phif + deltaPhiReg = {lim:g} "
+                    f"(Torquato's g0, Eq. 12, the unsheared limit of shearCorrection "
+                    f"shearRatio: freezing point phif = {PHIF_TORQUATO})"
+                )
         if not 0.0 < self.phiMin <= 0.01:
             raise ValueError(f"phiMin = {self.phiMin} must be in (0, 0.01]")
         if self.muExtrapolation not in _EXTRAPOLATION:

@@ -241,6 +241,28 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
     // Regularisation
     c.deltaPhiReg =
         mkt::readDeltaPhiReg(dict, min(phicTable_), "min(phicTable)");
+
+    // Torquato's g0 (Eq. 12), the unsheared limit of shearCorrection
+    // shearRatio and the g0 of the Torquato radial model, needs phic above
+    // its freezing point phif (plus the regularisation's width): refused
+    // below, rather than a silent fallback (as params.Parameters in NumPy)
+    forAll(phicTable_, i)
+    {
+        const scalar lim =
+            ChialvoSundaresanClosures::phifTorquato + c.deltaPhiReg;
+        if (!(phicTable_[i] > lim))
+        {
+            mkt::fatalKeyword
+            (
+                dict,
+                "phicTable",
+                "phicTable = " + mkt::toString(phicTable_) + ": node "
+              + std::to_string(i) + " = " + mkt::toString(phicTable_[i])
+              + " must be > phif + deltaPhiReg = " + mkt::toString(lim)
+              + " (Torquato's g0, Eq. 12, freezing point phif = 0.49)"
+            );
+        }
+    }
     c.phiMin = mkt::readPhiMin(dict);
     gammaDotMin_.value() =
         mkt::getScalarOrDefault
