@@ -216,7 +216,10 @@ def _cmd_fit(args: argparse.Namespace) -> int:
         data = inflated
     result = fitmod.fit(data, start)
     print(result.summary())
-    fitmod.write(result, args.out, ", ".join(map(str, args.data)))
+    source = ", ".join(map(str, args.data))
+    if args.size_systematic:
+        source += f" with the finite-size systematic of {args.size_systematic}"
+    fitmod.write(result, args.out, source)
     print(f"wrote {args.out} (turn it into the C++ dictionary with `mkt tables --params {args.out}`)")
     if args.plots:
         recs = data.records()
