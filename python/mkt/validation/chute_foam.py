@@ -671,7 +671,7 @@ def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
                workdir: Path | None = None, nice: int = 10) -> dict[str, Any]:
     """Run :func:`verify_foam` for ``variants`` and their entries of :data:`VARIANT_SERIES`,
     merging each finished series into :data:`CONVERGENCE` (:func:`merge_series`;
-    ``mkt validate run chute``; ~35 min on two loaded cores). The committed 25°
+    ``mkt validate run chute``; ~50 min on two loaded cores for the three variants). The committed 25°
     nOuterCorrectors 1 series was written every 0.25 s (125, 125, 250, 500 steps); this
     writes every odd number of steps."""
     for v in variants:
