@@ -297,8 +297,9 @@ def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> l
 def run(*, progress: bool = True, figures: Path | None = FIGURE_DIR,
         foam: bool = True) -> list[Record]:
     """The OpenFOAM 1-D chute verification series (:func:`chute_foam.run_series`: paper,
-    refit and stock, ~50 min on two loaded cores), then :func:`report`. The model side needs no runs (closed
-    form); the DEM chute campaign is run by ``mkt dem`` and committed."""
+    refit and stock, ~50 min on two loaded cores), then :func:`report`. The model side
+    needs no runs (closed form); the DEM chute campaign is run by ``mkt dem`` and
+    committed."""
     if foam:
         from . import chute_foam
         chute_foam.run_series(progress=progress)
