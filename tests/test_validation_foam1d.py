@@ -78,3 +78,21 @@ def test_bad_case_input(tmp_path):
         foam1d.write_case(tmp_path / "x", foam1d.CouetteCase(n=10, variant="foo"))
     with pytest.raises(ValueError, match=r"Theta_wall = -1.0 is outside"):
         foam1d.write_case(tmp_path / "x", foam1d.CouetteCase(n=10, Theta_wall=-1.0))
+
+
+def test_convergence_table_keeps_each_profile_once(tmp_path):
+    """write_convergence/read_convergence: series that share a reference profile get it
+    back equal, stored once; series without one and a missing file read as before."""
+    import json
+    prof = {"z": [0.0, 0.5, 1.0], "u": [0.0, 0.1, 0.2], "Theta": [1e-3] * 3, "phi": [0.5] * 3}
+    other = dict(prof, u=[0.0, 0.2, 0.4])
+    series = [{"variant": "paper", "rows": [], "bvp": prof},
+              {"variant": "paper", "rows": [], "bvp": dict(prof)},
+              {"variant": "refit", "rows": [], "bvp": other},
+              {"variant": "none", "rows": []}]
+    path = tmp_path / "convergence.json"
+    foam1d.write_convergence(series, path)
+    stored = json.loads(path.read_text())
+    assert len(stored["bvps"]) == 2 and [s.get("bvp") for s in stored["series"]] == [0, 0, 1, None]
+    assert foam1d.read_convergence(path)["series"] == series
+    assert foam1d.read_convergence(tmp_path / "missing.json") == {"series": []}

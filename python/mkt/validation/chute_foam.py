@@ -63,7 +63,6 @@ Units SI: d = 1 mm, ρs = 2500 kg/m³.
 from __future__ import annotations
 
 import functools
-import json
 import math
 import shutil
 import time
@@ -74,7 +73,7 @@ from typing import Any
 import numpy as np
 from scipy.integrate import solve_bvp
 
-from ..fileio import atomic_write_text, save_figure
+from ..fileio import save_figure
 from ..foam import write_foam_dict
 from . import bvp, foam1d
 from .records import Record
@@ -507,22 +506,13 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
 
 
 def load_convergence(path: Path = CONVERGENCE) -> dict[str, Any]:
-    """The committed convergence table (``{"series": []}`` if there is none)."""
-    if not Path(path).is_file():
-        return {"series": []}
-    return json.loads(Path(path).read_text())
+    """The committed convergence table (:func:`foam1d.read_convergence`)."""
+    return foam1d.read_convergence(path)
 
 
 def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> None:
-    """Write the series (atomically) with the date, host and the error definition."""
-    from datetime import datetime, timezone
-    import platform
-    data = {"created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-            "host": platform.node(),
-            "definition": "max over cells |f_OpenFOAM - f_BVP| / max |f_BVP| at the cell "
-                          "centres, f = u, Theta, phi; order = log(e_{k-1}/e_k)/log(n_k/n_{k-1})",
-            "series": series}
-    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
+    """Write the series (:func:`foam1d.write_convergence`)."""
+    foam1d.write_convergence(series, path)
 
 
 def _series_key(s: dict[str, Any]) -> tuple:
@@ -610,13 +600,7 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
         n0 = np.array([ns[0], ns[-1]], dtype=float)
         ax0.loglog(n0, s["rows"][0]["err"]["Theta"] * (n0 / n0[0]) ** -2, "k:")
         handles.append(Line2D([], [], color="k", ls=":", label="slope −2"))
-    ax0.axhline(1e-3, color="grey", lw=0.8)
-    allns = sorted({r["n"] for s in series for r in s["rows"]})
-    if allns:
-        from matplotlib.ticker import NullFormatter
-        ax0.set_xticks(allns)
-        ax0.set_xticklabels([str(n) for n in allns])
-        ax0.xaxis.set_minor_formatter(NullFormatter())
+    foam1d.mesh_refinement_axis(ax0, sorted({r["n"] for s in series for r in s["rows"]}))
     ax0.set_xlabel("cells across the depth N")
     ax0.set_ylabel("max |OpenFOAM − BVP| / max |BVP| (phase mean)")
     ax0.legend(handles=handles, fontsize=6)

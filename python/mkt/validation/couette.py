@@ -39,7 +39,6 @@ commits the convergence table to ``cases/couette1D/convergence.json``.
 from __future__ import annotations
 
 import functools
-import json
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -47,7 +46,7 @@ from typing import Any
 
 import numpy as np
 
-from ..fileio import atomic_write_text, save_figure
+from ..fileio import save_figure
 from . import bvp, flow_data
 from .records import Record
 
@@ -282,13 +281,9 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
         n0 = np.array([min(r["n"] for s in conv["series"] for r in s["rows"]),
                        max(r["n"] for s in conv["series"] for r in s["rows"])], dtype=float)
         ax.loglog(n0, 1e-2 * (n0 / n0[0]) ** -2, "k:", label="slope −2")
-    ax.axhline(1e-3, color="grey", lw=0.8)
-    allns = sorted({r["n"] for s in conv.get("series", []) for r in s["rows"]})
-    if allns:
-        from matplotlib.ticker import NullFormatter
-        ax.set_xticks(allns)
-        ax.set_xticklabels([str(n) for n in allns])
-        ax.xaxis.set_minor_formatter(NullFormatter())
+    from . import foam1d
+    foam1d.mesh_refinement_axis(ax, sorted({r["n"] for s in conv.get("series", [])
+                                            for r in s["rows"]}))
     ax.set_xlabel("cells across the gap N")
     ax.set_ylabel("max |OpenFOAM − BVP| / max |BVP|")
     ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
@@ -370,20 +365,15 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
 
 
 def load_convergence(path: Path = CONVERGENCE) -> dict[str, Any]:
-    if not Path(path).is_file():
-        return {"series": []}
-    return json.loads(Path(path).read_text())
+    """The committed convergence table (:func:`foam1d.read_convergence`)."""
+    from . import foam1d
+    return foam1d.read_convergence(path)
 
 
 def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> None:
-    from datetime import datetime, timezone
-    import platform
-    data = {"created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-            "host": platform.node(),
-            "definition": "max over cells |f_OpenFOAM - f_BVP| / max |f_BVP| at the cell "
-                          "centres, f = u, Theta, phi; order = log(e_{k-1}/e_k)/log(n_k/n_{k-1})",
-            "series": series}
-    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
+    """Write the series (:func:`foam1d.write_convergence`)."""
+    from . import foam1d
+    foam1d.write_convergence(series, path)
 
 
 def convergence_records(conv: dict[str, Any]) -> list[Record]:

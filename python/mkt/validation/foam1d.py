@@ -20,6 +20,7 @@ run's own fields.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 import shutil
@@ -31,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from ..fileio import atomic_write_text
 from ..foam import openfoam_env, ras_dictionary, write_foam_dict
 from ..params import Parameters
 from ..tables import coefficient_dictionary
@@ -459,3 +461,63 @@ def convergence(errors: list[float], ns: list[int]) -> list[float | None]:
     for k in range(1, len(ns)):
         out.append(math.log(errors[k - 1] / errors[k]) / math.log(ns[k] / ns[k - 1]))
     return out
+
+
+def mesh_refinement_axis(ax: Any, ns: list[int], target: float = 1e-3) -> None:
+    """The x axis of a mesh-convergence plot (log–log): a tick at each mesh ``ns`` with
+    its cell count, no minor labels, and the verification target (relative difference
+    ``target``) as a grey line."""
+    ax.axhline(target, color="grey", lw=0.8)
+    if ns:
+        from matplotlib.ticker import NullFormatter
+        ax.set_xticks(ns)
+        ax.set_xticklabels([str(n) for n in ns])
+        ax.xaxis.set_minor_formatter(NullFormatter())
+
+
+CONVERGENCE_DEFINITION = ("max over cells |f_OpenFOAM - f_BVP| / max |f_BVP| at the cell "
+                          "centres, f = u, Theta, phi; order = log(e_{k-1}/e_k)/log(n_k/n_{k-1})")
+
+
+def read_convergence(path: Path) -> dict[str, Any]:
+    """A committed OpenFOAM-vs-BVP convergence table (``{"series": []}`` if there is none),
+    with each series' reference profile ``bvp`` in place (the file keeps each distinct
+    profile once, under ``bvps``, and a series names it by its index)."""
+    if not Path(path).is_file():
+        return {"series": []}
+    data = json.loads(Path(path).read_text())
+    bvps = data.pop("bvps", [])
+    for s in data.get("series", []):
+        if isinstance(s.get("bvp"), int):
+            s["bvp"] = bvps[s["bvp"]]
+    return data
+
+
+def pack_profiles(series: list[dict[str, Any]]) -> tuple[list[dict[str, Any]], list[Any]]:
+    """The series with each reference profile ``bvp`` replaced by its index in the list of
+    distinct profiles (series of one BVP at several numerical settings share it), and
+    that list."""
+    bvps: list[Any] = []
+    out = []
+    for s in series:
+        b = s.get("bvp")
+        if isinstance(b, dict):
+            if b not in bvps:
+                bvps.append(b)
+            s = dict(s, bvp=bvps.index(b))
+        out.append(s)
+    return out, bvps
+
+
+def write_convergence(series: list[dict[str, Any]], path: Path) -> None:
+    """Write a convergence table (atomically) with the date, host and the error
+    definition; each distinct reference profile once (:func:`read_convergence`)."""
+    import platform
+    from datetime import datetime, timezone
+    packed, bvps = pack_profiles(series)
+    data: dict[str, Any] = {"created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+                            "host": platform.node(), "definition": CONVERGENCE_DEFINITION,
+                            "series": packed}
+    if bvps:
+        data["bvps"] = bvps
+    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
