@@ -82,16 +82,14 @@ def _write(tmp: Path, name: str, budget: float = float(CHUNKS)) -> Path:
     return cfg
 
 
-@pytest.fixture(scope="module")
-def reference(tmp_path_factory, engine: Path) -> dict[str, dict]:
+def _local_run(tmp: Path, engine: Path, budget: float) -> dict[str, dict]:
     """The campaign run with the local executor (two threads)."""
     from mkt.dem.campaign import load_campaign, run_campaign
 
-    tmp = tmp_path_factory.mktemp("local")
     old = os.environ.get("MKT_LIGGGHTS")
     os.environ["MKT_LIGGGHTS"] = str(engine)
     try:
-        c = load_campaign(_write(tmp, "local"))
+        c = load_campaign(_write(tmp, "local", budget))
         rep = run_campaign(c, progress=False)
     finally:
         if old is None:
@@ -100,6 +98,22 @@ def reference(tmp_path_factory, engine: Path) -> dict[str, dict]:
             os.environ["MKT_LIGGGHTS"] = old
     assert rep.done == 2 and rep.failed == 0
     return {k: json.loads((c.output / f"{k}.json").read_text()) for k in KEYS}
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory, engine: Path) -> dict[str, dict]:
+    return _local_run(tmp_path_factory.mktemp("local"), engine, float(CHUNKS))
+
+
+# The interruption test needs points long enough that the stop (runner poll, scheduler
+# cancel, worker poll, engine stop: ~1-2 s) lands before they finish whatever the speed
+# of the machine: with 4 chunks of ~0.3 s a fast machine finished both (CI, 2026-12-15).
+STOP_CHUNKS = 16
+
+
+@pytest.fixture(scope="module")
+def reference_long(tmp_path_factory, engine: Path) -> dict[str, dict]:
+    return _local_run(tmp_path_factory.mktemp("local-long"), engine, float(STOP_CHUNKS))
 
 
 def _chunks_done(work: Path, key: str) -> int:
@@ -126,17 +140,18 @@ def _engines_in(work: Path) -> list[int]:
     return out
 
 
-def _check_final(out: Path, work: Path, reference: dict[str, dict]) -> None:
+def _check_final(out: Path, work: Path, reference: dict[str, dict],
+                 chunks: int = CHUNKS) -> None:
     assert sorted(p.stem for p in out.glob("phi*.json")) == KEYS      # every point
     assert not list(out.glob(".*.tmp"))
     for k in KEYS:
         d = json.loads((out / f"{k}.json").read_text())
-        assert d["status"] == "done" and d["metadata"]["chunks"] == CHUNKS
+        assert d["status"] == "done" and d["metadata"]["chunks"] == chunks
         for field in COMPARED:                                          # bit-identical
             assert d[field] == reference[k][field], (k, field)
         assert d["metadata"]["seed"] == reference[k]["metadata"]["seed"]
         assert sorted(f.name for f in (work / k).glob("samples_*.dat")) == \
-            [f"samples_{i:04d}.dat" for i in range(CHUNKS)]
+            [f"samples_{i:04d}.dat" for i in range(chunks)]
     rows = (out / "summary.csv").read_text().strip().splitlines()[1:]
     assert len(rows) == len(KEYS)                                      # exactly once
 
@@ -226,12 +241,12 @@ def test_killed_worker_resumes_from_its_last_chunk(tmp_path: Path, cluster, refe
 @pytest.mark.liggghts
 @pytest.mark.slow
 def test_interrupted_dask_run_stops_the_engines_and_resumes(tmp_path: Path, cluster,
-                                                            reference) -> None:
+                                                            reference_long) -> None:
     """Stopping the runner cancels the tasks: the workers stop their engines (chunks
     kept) and a second run finishes the points with the same results."""
     from mkt.dem.campaign import load_campaign, run_campaign
 
-    c = load_campaign(_write(tmp_path, "stop"))
+    c = load_campaign(_write(tmp_path, "stop", float(STOP_CHUNKS)))
     work = c.workdir
     stop = threading.Event()
     with distributed.Client(cluster, set_as_default=False) as client:
@@ -251,12 +266,12 @@ def test_interrupted_dask_run_stops_the_engines_and_resumes(tmp_path: Path, clus
             time.sleep(0.05)
         assert not _engines_in(work), "cancelled tasks left engines running"
         assert time.monotonic() - t0 < 15
-        partial = [k for k in KEYS if 1 <= _chunks_done(work, k) < CHUNKS]
+        partial = [k for k in KEYS if 1 <= _chunks_done(work, k) < STOP_CHUNKS]
         assert partial, ("nothing was half-way at the interruption",
                          {k: _chunks_done(work, k) for k in KEYS}, rep)
         rep = run_campaign(c, progress=False, executor="dask", scheduler=client)
     assert rep.done + rep.skipped == 2 and rep.failed == 0
-    _check_final(c.output, work, reference)
+    _check_final(c.output, work, reference_long, STOP_CHUNKS)
 
 
 # ------------------------------------------------------------------ bad input
