@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import subprocess
-import sys
 import threading
 from pathlib import Path
 
@@ -76,12 +74,31 @@ def test_cli_json_and_exit_codes(tmp_path: Path) -> None:
     recs = json.loads(r.stdout)
     assert recs and all(list(x) == list(KEYS) for x in recs)
     models = {x["model"] for x in recs if x["quantity"] == "s_star"}
-    assert models == set(cooling.MODELS)
+    assert models == set(cooling.ALL_MODELS)
+    rot = [x for x in recs if x["quantity"] == "Tr_over_T_end"]
+    assert {x["model"] for x in rot} == {cooling.ROUGH}
+    assert len(rot) == sum(x["model"] == cooling.ROUGH for x in recs) // 2
     r = subprocess.run([*MKT, "validate", "report", "nope"], capture_output=True, text=True,
                        cwd=ROOT)
     assert r.returncode == 2 and "nope" in r.stderr and "cooling" in r.stderr
     r = subprocess.run([*MKT, "validate", "report"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2 and "NAME" in r.stderr
+
+
+def test_rough_spheres_without_friction_is_garzo_dufty_over_any_window() -> None:
+    """The two-temperature model of a committed frictionless run: a_T = 1, so its s* is
+    GD's (Haff's straight line) whatever the window; T_r is conserved, so T_r/T at the
+    window's end is the growth squared times T_r0/T0."""
+    pts = [p for p in cooling.load_dem() if p["state"]["mu"] == 0.0]
+    assert pts
+    for p in pts[:3]:
+        st = p["state"]
+        r = cooling.rough_prediction(p)
+        assert r["s_star"] == pytest.approx(cooling.s_star("GD", st["phi"], st["e"], 0.0),
+                                            rel=1e-9)
+        ends = [x["fit"]["growth_end"] for x in p["replicas"]]
+        rho0 = p["metadata"]["settings"]["rot_ratio"]
+        assert r["Tr_over_T_end"] == pytest.approx(rho0 * np.mean(np.square(ends)), rel=1e-8)
 
 
 # ------------------------------------------------------------------ DEM

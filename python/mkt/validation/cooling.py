@@ -30,6 +30,12 @@ solution is Haff's law
              (paper's fA, fB) and the CS g0: K′/(3φ) with δΓ = 1 — the limit an unsheared,
              dilute gas should approach if eeff captures friction (not a model of the
              paper; a reference for corrections of Table I at γ̇ = 0).
+* ``roughSpheres`` the two-temperature mean-field theory of frictional spheres with the
+             DEM's contact law (mkt.rough_spheres, beyond the paper, nothing fitted):
+             GD's rate times a_T(T_r/T), T_r evolved with a_R, from the DEM's initial
+             T_r0/T0 and fitted over each replica's own window — so, unlike the others,
+             its s* depends on the run (:func:`rough_prediction`); its T_r/T at the window's
+             end is a second record (quantity ``Tr_over_T_end``).
 
 :func:`solve_ode` integrates the ODE numerically with Γ from the model (a check on the
 closed form, tests/test_validation_cooling.py).
@@ -37,7 +43,6 @@ closed form, tests/test_validation_cooling.py).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -50,7 +55,9 @@ from ..params import load as load_params
 from .records import Record
 
 CASE = "cooling"
-MODELS = ("paper", "refit", "stock", "GD", "GD_eeff", "shearRatio")
+MODELS = ("paper", "refit", "stock", "GD", "GD_eeff", "shearRatio")   # closures: s*(φ, e, μ)
+ROUGH = "roughSpheres"          # the two-temperature theory: s* of a run (its window)
+ALL_MODELS = (*MODELS, ROUGH)
 REFIT_FILE = REPO_ROOT / "dem_calibration" / "fit" / "params.json"
 DATA_DIR = REPO_ROOT / "dem_calibration" / "data" / "validation" / "cooling"
 FIGURE_DIR = REPO_ROOT / "docs" / "figures" / "validation"
@@ -117,6 +124,31 @@ def solve_ode(name: str, phi: float, e: float, mu: float, T0: float, t_end: floa
     return sol.t, sol.y[0]
 
 
+def rough_prediction(point: dict[str, Any]) -> dict[str, float]:
+    """The ``roughSpheres`` model for one DEM point: s* (mean over the replicas of the
+    least-squares slope over each replica's fit window) and T_r/T at the windows' start
+    and end (means), from T_r0/T0 = the run's rot_ratio.  Frictionless points: GD exactly
+    (a_T = 1, a_R = 0)."""
+    from ..rough_spheres import gas
+    st = point["state"]
+    s_gd = s_star("GD", st["phi"], st["e"], st["mu"])
+    rho0 = float(point["metadata"]["settings"]["rot_ratio"])
+    fits = [r["fit"] for r in point["replicas"] if r.get("fit")]
+    g = gas(float(st["e"]), float(st["mu"]))
+    out = [g.cooling(rho0, (f["growth_start"], f["growth_end"]), s_gd) for f in fits]
+    return {"s_star": float(np.mean([o[0] for o in out])),
+            "Tr_over_T_start": float(np.mean([o[1] for o in out])),
+            "Tr_over_T_end": float(np.mean([o[2] for o in out]))}
+
+
+def dem_rotation(point: dict[str, Any]) -> tuple[float, float | None]:
+    """DEM's T_r/T at the end of the fit windows: mean over replicas and its standard
+    error (None with one replica)."""
+    v = [r["fit"]["Tr_over_T_end"] for r in point["replicas"] if r.get("fit")]
+    se = float(np.std(v, ddof=1) / math.sqrt(len(v))) if len(v) > 1 else None
+    return float(np.mean(v)), se
+
+
 # ---------------------------------------------------------------------------- DEM data
 def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
     """The committed DEM points (status done), sorted by (e, μ, φ)."""
@@ -125,14 +157,24 @@ def load_dem(data_dir: Path = DATA_DIR) -> list[dict[str, Any]]:
     return sorted(pts, key=lambda d: (d["state"]["e"], d["state"]["mu"], d["state"]["phi"]))
 
 
-def records(points: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> list[Record]:
-    """One record per DEM point and model: quantity s_star."""
+def records(points: list[dict[str, Any]], models: tuple[str, ...] = ALL_MODELS
+            ) -> list[Record]:
+    """One record per DEM point and model: quantity s_star (and for roughSpheres also
+    Tr_over_T_end)."""
     out = []
     for p in points:
         st = p["state"]
         state = {"phi": st["phi"], "e": st["e"], "mu": st["mu"],
                  "N": p["box"]["N"], "L_over_d": round(p["box"]["L_over_d"], 2)}
         for m in models:
+            if m == ROUGH:
+                r = rough_prediction(p)
+                out.append(Record.compare(CASE, m, "s_star", state, p["s_star"],
+                                          p["s_star_se"], r["s_star"]))
+                dem, se = dem_rotation(p)
+                out.append(Record.compare(CASE, m, "Tr_over_T_end", state, dem, se,
+                                          r["Tr_over_T_end"]))
+                continue
             out.append(Record.compare(CASE, m, "s_star", state, p["s_star"], p["s_star_se"],
                                       s_star(m, st["phi"], st["e"], st["mu"])))
     return out
@@ -150,7 +192,7 @@ def haff_gd_check(recs: list[Record], phi_max: float = 0.3, tol: float = 0.05
 
 # ---------------------------------------------------------------------------- figures
 _COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0", "GD_eeff": "C4",
-           "shearRatio": "C5"}
+           "shearRatio": "C5", ROUGH: "C9"}
 
 
 def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
@@ -173,6 +215,9 @@ def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
                 ax.plot(phis, [s_star(m, f, e, mu) for f in phis], color=_COLORS[m], label=m)
             sel = [p for p in points if p["state"]["e"] == e and p["state"]["mu"] == mu]
             if sel:
+                ax.plot([p["state"]["phi"] for p in sel],
+                        [rough_prediction(p)["s_star"] for p in sel], "D", mfc="none",
+                        color=_COLORS[ROUGH], label=f"{ROUGH} (run's window)")
                 ax.errorbar([p["state"]["phi"] for p in sel], [p["s_star"] for p in sel],
                             yerr=[2 * p["s_star_se"] for p in sel], fmt="ko", ms=4,
                             capsize=2, label="DEM (±2 se)")
@@ -228,6 +273,8 @@ def plot_curves(points: list[dict[str, Any]], e: float, mu: float, path: Path) -
             for m in MODELS:
                 ax.plot(tt, y0 + s_star(m, phi, e, mu) * (tt - t0), color=_COLORS[m], lw=1,
                         label=m)
+            ax.plot(tt, y0 + rough_prediction(p)["s_star"] * (tt - t0), color=_COLORS[ROUGH],
+                    lw=1, ls="--", label=ROUGH)
         ax.set_title(f"φ = {phi}, N = {p['box']['N']}, L = {p['box']['L_over_d']:.1f} d",
                      fontsize=9)
         ax.set_xlabel("t √T0 / d")
@@ -246,6 +293,50 @@ def plot_curves(points: list[dict[str, Any]], e: float, mu: float, path: Path) -
     return path
 
 
+def plot_rotation(points: list[dict[str, Any]], path: Path) -> Path:
+    """T_r/T against the growth of T^(−1/2) for every frictional (e, μ): DEM (each φ, first
+    replica) and the two-temperature theory (``roughSpheres``; its T_r/T against the
+    growth depends on φ only through time's scale, so one curve per (e, μ))."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..fileio import save_figure
+    from ..rough_spheres import gas
+
+    pairs = sorted({(p["state"]["e"], p["state"]["mu"]) for p in points if p["state"]["mu"] > 0})
+    cols = min(2, max(len(pairs), 1))
+    rows = math.ceil(max(len(pairs), 1) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, 3.4 * rows), squeeze=False)
+    for ax, (e, mu) in zip(axes.flat, pairs):
+        sel = [p for p in points if p["state"]["e"] == e and p["state"]["mu"] == mu]
+        for k, p in enumerate(sel):
+            ser = p["replicas"][0]["series"]
+            T = np.array(ser["T_star"])
+            ax.plot(T ** -0.5, np.array(ser["Tr_star"]) / T, ".", ms=1.5,
+                    color=plt.cm.viridis(k / max(len(sel) - 1, 1)),
+                    label=f"DEM φ = {p['state']['phi']}")
+        rho0 = float(sel[0]["metadata"]["settings"]["rot_ratio"])
+        t = np.linspace(0.0, 4.0, 400)
+        T, Tr = gas(float(e), float(mu)).history(rho0, t)
+        ax.plot(T ** -0.5, Tr / T, "k-", lw=1.5, label=ROUGH)
+        hcs = gas(float(e), float(mu)).hcs_rho()
+        if hcs is not None:
+            ax.axhline(hcs, color="k", ls=":", lw=1, label="its HCS")
+        ax.set_xlim(1.0, 4.0)
+        ax.set_title(f"e = {e}, μ = {mu}", fontsize=9)
+        ax.set_xlabel("(T/T0)^(−1/2)")
+        ax.set_ylabel("T_r/T")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=6)
+    fig.suptitle("Homogeneous cooling: rotational/translational temperature, DEM and the "
+                 "two-temperature theory (nothing fitted)", fontsize=9)
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+    return path
+
+
 # ---------------------------------------------------------------------------- entry points
 def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> list[Record]:
     """Records from the committed DEM data (and the committed OpenFOAM 0-D results, if
@@ -257,6 +348,7 @@ def report(*, figures: Path | None = FIGURE_DIR, data_dir: Path = DATA_DIR) -> l
     if figures is not None:
         figures = Path(figures)
         plot_rates(pts, figures / "cooling_rates.png")
+        plot_rotation(pts, figures / "cooling_rotation.png")
         for e in sorted({p["state"]["e"] for p in pts}):
             for mu in sorted({p["state"]["mu"] for p in pts}):
                 plot_curves(pts, e, mu, figures / f"cooling_curves_e{e}_mu{mu}.png")
@@ -284,7 +376,7 @@ def summary(recs: list[Record]) -> str:
                      f"{'PASS' if ok else 'FAIL'} (5 %): rel. error "
                      f"{100 * min(errs):+.1f} % ... {100 * max(errs):+.1f} % "
                      f"over {len(sel)} points")
-    for m in MODELS:
+    for m in ALL_MODELS:
         errs = [r.rel_error for r in recs if r.model == m and r.quantity == "s_star"
                 and r.rel_error is not None]
         if errs:
@@ -298,8 +390,8 @@ def summary(recs: list[Record]) -> str:
 def markdown_table(points: list[dict[str, Any]]) -> str:
     """The docs' table: DEM s* ± se, onset, box, and every model's s* with its error."""
     head = ("| φ | e | μ | N | L/d | DEM s* ± se | onset t* (replicas) | window T^-1/2 growth | "
-            + " | ".join(MODELS) + " |")
-    lines = [head, "|" + "---|" * (8 + len(MODELS))]
+            + " | ".join(MODELS) + f" | {ROUGH} | T_r/T end: DEM | T_r/T end: {ROUGH} |")
+    lines = [head, "|" + "---|" * (10 + len(ALL_MODELS))]
     for p in points:
         st = p["state"]
         reps = p["replicas"]
@@ -311,6 +403,10 @@ def markdown_table(points: list[dict[str, Any]]) -> str:
         for m in MODELS:
             v = s_star(m, st["phi"], st["e"], st["mu"])
             cells.append(f"{v:.3g} ({100 * (v / p['s_star'] - 1):+.0f} %)")
+        r = rough_prediction(p)
+        cells.append(f"{r['s_star']:.3g} ({100 * (r['s_star'] / p['s_star'] - 1):+.0f} %)")
+        dem_r, _ = dem_rotation(p)
+        cells += [f"{dem_r:.2f}", f"{r['Tr_over_T_end']:.2f}"]
         lines.append(f"| {st['phi']} | {st['e']} | {st['mu']} | {p['box']['N']} | "
                      f"{p['box']['L_over_d']:.1f} | {p['s_star']:.4g} ± {p['s_star_se']:.2g} | "
                      f"{onset} | {g0:.2f}–{g1:.2f} | " + " | ".join(cells) + " |")
