@@ -78,8 +78,6 @@ CASES = [
      "conductivityCorrection"),
     ("shearCorrection_unknown", _ras(OK + "        shearCorrection tableI;\n"),
      "shearCorrection"),
-    ("compressionWork_unknown", _ras(OK + "        compressionWork faceFluxes;\n"),
-     "compressionWork"),
     ("residualAlpha_negative", _ras(OK + "        residualAlpha -1e-4;\n"), "residualAlpha"),
     ("maxNut_zero", _ras(OK + "        maxNut 0;\n"), "maxNut"),
     ("alphaMinFriction_above_alphaMax",

@@ -90,9 +90,9 @@ def beta_contact(psi: ArrayLike, e: float, mu: float, kt_over_kn: float = KT_OVE
     The normal direction is held fixed during the contact (overlaps ~1e-3 d).
     """
     _check_contact(e, mu, kt_over_kn)
-    psi = np.asarray(psi, dtype=float)
-    if np.any(~np.isfinite(psi)) or np.any(psi < 0):
-        raise ValueError("psi must be finite and >= 0")
+    psi = np.atleast_1d(np.asarray(psi, dtype=float))
+    if psi.size == 0 or np.any(~np.isfinite(psi)) or np.any(psi < 0):
+        raise ValueError(f"psi = {psi!r} must be a non-empty array of finite values >= 0")
     one_q = 1.0 + 1.0 / Q                                  # 7/2: g_t per tangential impulse
     le = math.log(e)
     gamman = 2.0 * (-le) / math.sqrt(math.pi ** 2 + le ** 2)
@@ -119,7 +119,7 @@ def beta_contact(psi: ArrayLike, e: float, mu: float, kt_over_kn: float = KT_OVE
     pos = psi > 0
     beta = np.empty_like(psi)
     beta[pos] = -gt[pos] / psi[pos]
-    if not np.all(pos):            # ψ → 0: the limit, that of a vanishing ψ
+    if not np.all(pos):            # ψ = 0 (no tangential motion: β undefined): ψ = 1e-9's
         beta[~pos] = beta_contact(np.array([1e-9]), e, mu, kt_over_kn, steps)[0]
     return beta
 

@@ -43,9 +43,10 @@ velocity of ~1 mm/s and φ off by 4.5e-3 on N = 25 and 50, not falling with the 
 Result (docs/validation.md, "The 1-D chute in OpenFOAM against the BVP"): at 30° (φ 0.48–0.555)
 the differences converge at second order to u 3.8e-5, Θ 4.6e-4, φ 1.4e-5 on N = 200; at 25°
 (φ 0.56–0.58, near φc) they come near 1e-3 on N = 100–200 but do not converge — the settled
-column keeps a spurious cell velocity normal to the slope (face fluxes zero) whose
-compression work p ∇·U in the Θ equation grows as 1/Δz. ``ThetaPressureGradient on`` is
-worse (a mode of period four cells in φ).
+column keeps a spurious cell velocity normal to the slope (face fluxes zero), and the
+normal balance pPrime ∇φ against the weight, steep near φc, is what does not converge
+(the compression work of that velocity in the Θ equation was tested and is not the
+cause). ``ThetaPressureGradient on`` is worse (a mode of period four cells in φ).
 
 Variants (:data:`VARIANTS`): ``paper`` and ``refit`` (the ChialvoSundaresan RAS model of
 platform/lib with Table I or the DEM refit; each its own lid-loaded column and Θ_base) and
@@ -125,9 +126,6 @@ class ChuteCase:
     theta_pressure_gradient: bool = False
     """``ThetaPressureGradient on``: the full gradient of p = ρs H Θ (BVP :func:`bvp.chute`);
     off: pPrime ∇φ only (BVP :func:`chute_pprime`)."""
-    compression_work: str = "cellGradient"
-    """``compressionWork`` (:data:`foam1d.COMPRESSION_WORK`): div(U) of the Θ equation's
-    pressure work from the cell velocity gradient or from the face fluxes."""
     n_outer: int = 2
     """PIMPLE nOuterCorrectors: with 1 the solution alternates between two states from one
     time step to the next (1e-3 of Θ next to the base on N = 25); 2 removes it."""
@@ -145,7 +143,6 @@ class ChuteCase:
             raise ValueError(f"theta = {self.theta!r} degrees is outside the valid range (0, 90)")
         if self.variant not in VARIANTS:
             raise ValueError(f"variant = {self.variant!r} must be one of {VARIANTS}")
-        foam1d.check_compression_work(self)
         if self.variant == "stock" and self.theta_pressure_gradient:
             raise ValueError("theta_pressure_gradient = True with variant = 'stock': stock "
                              "kineticTheory applies pPrime grad(phi) only (valid: False)")
@@ -430,8 +427,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                 end_time: float | dict[int, float] = 4.0, delta_t: float = 2e-3,
                 workdir: Path | None = None, progress: bool = True,
                 n_outer: int = 2, tol: float = 1e-10,
-                theta: float | None = None, nice: int = 10,
-                compression_work: str = "cellGradient") -> dict[str, Any]:
+                theta: float | None = None, nice: int = 10) -> dict[str, Any]:
     """Run the 1-D OpenFOAM chute of :data:`CHUTE_SET` on meshes ``ns``; errors against
     the BVP (max over cells |f_OpenFOAM − f_BVP| / max |f_BVP|, f = u, Θ, φ).
 
@@ -446,9 +442,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
     steadiness is their difference, ``err_phase_mean`` the difference of their mean.
     ``variant`` 'stock': stock kineticTheory on the paper's column (:func:`column_variant`:
     its lid speed, inventory and Θ_base; BVP :func:`chute_pprime` with the stock closures).
-    ``nice``: the niceness the OpenFOAM programs run at. ``compression_work``: the RAS
-    model's ``compressionWork`` ('faceFlux': div(U) of the pressure work from the face
-    fluxes, which are zero in the settled column, docs/validation.md §3.4).
+    ``nice``: the niceness the OpenFOAM programs run at.
     """
     s = CHUTE_SET if theta is None else dict(CHUTE_SET, theta=float(theta))
     mat = bvp.material(column_variant(variant), s["e"], s["mu"])
@@ -467,13 +461,11 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                       Theta_base=Tb, e=s["e"], mu=s["mu"], variant=variant,
                       end_time=t_end, delta_t=dt_n, write_interval=wi,
                       n_correctors=max(1, int(n) // 12),
-                      theta_pressure_gradient=theta_pressure_gradient, n_outer=n_outer,
-                      compression_work=compression_work)
+                      theta_pressure_gradient=theta_pressure_gradient, n_outer=n_outer)
         if prof is None:
             prof = reference(c, tol=tol)
-        cw = "" if compression_work == "cellGradient" else f"_{compression_work}"
         case = (workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}"
-                          f"_outer{n_outer}{cw}_n{n}")
+                          f"_outer{n_outer}_n{n}")
         t0 = time.monotonic()
         write_case(case, c, prof, initial)
         wall = foam1d.run_case(case, nice=nice)
@@ -505,11 +497,9 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                  f"column), nOuterCorrectors {rows[0]['n_outer'] if rows else '?'}")
     if theta is not None:
         label += f", theta {s['theta']:g} deg"
-    if compression_work != "cellGradient":
-        label += f", compressionWork {compression_work}"
     return {"label": label, "column": column_variant(variant),
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
-            "compression_work": compression_work, "set": s, "Theta_base": Tb, "U_lid": float(prof.u[-1]),
+            "set": s, "Theta_base": Tb, "U_lid": float(prof.u[-1]),
             "inventory": inventory(prof), "end_time": end_time, "delta_t": delta_t,
             "initial": "the BVP profile on the first mesh, then the previous mesh's end state",
             "bvp": {k: [float(x) for x in getattr(prof, k)] for k in ("z", "u", "Theta", "phi")},
@@ -528,7 +518,7 @@ def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> 
 
 def _series_key(s: dict[str, Any]) -> tuple:
     return (s["variant"], s["set"]["theta"], s["rows"][0].get("n_outer", 1) if s["rows"] else None,
-            s["theta_pressure_gradient"], s.get("compression_work", "cellGradient"))
+            s["theta_pressure_gradient"])
 
 
 def merge_series(new: list[dict[str, Any]], path: Path = CONVERGENCE) -> dict[str, Any]:
@@ -565,7 +555,6 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
                          "Theta_base": s["Theta_base"],
                          "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off",
                          "nOuterCorrectors": r.get("n_outer", 1),
-                         "compressionWork": s.get("compression_work", "cellGradient"),
                          "phase_mean": "err_phase_mean" in r}
                 if s.get("column", s["variant"]) != s["variant"]:
                     state["column"] = s["column"]       # stock: the paper's column
@@ -654,11 +643,7 @@ SERIES = (
 """The committed series of the paper's constants: angle, nOuterCorrectors, meshes, simulated
 time per mesh (s) and the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10)."""
 
-FACE_FLUX_SERIES = tuple(dict(cfg, compression_work="faceFlux") for cfg in SERIES)
-"""The same series with ``compressionWork faceFlux`` (the pressure work's div(U) from the
-face fluxes; docs/validation.md §3.4)."""
-
-VARIANT_SERIES = {"paper": SERIES + FACE_FLUX_SERIES, "refit": (dict(SERIES[2], tol=1e-7),),
+VARIANT_SERIES = {"paper": SERIES, "refit": (dict(SERIES[2], tol=1e-7),),
                   "stock": (dict(SERIES[2], ns=(25, 50, 100, 200, 400),
                                  end_time={**SERIES[2]["end_time"], 400: 1.5}),)}
 """The series per variant: refit and stock at 30° only (the angle verified with the paper's
@@ -671,9 +656,10 @@ def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
                workdir: Path | None = None, nice: int = 10) -> dict[str, Any]:
     """Run :func:`verify_foam` for ``variants`` and their entries of :data:`VARIANT_SERIES`,
     merging each finished series into :data:`CONVERGENCE` (:func:`merge_series`;
-    ``mkt validate run chute``; ~50 min on two loaded cores for the three variants). The committed 25°
-    nOuterCorrectors 1 series was written every 0.25 s (125, 125, 250, 500 steps); this
-    writes every odd number of steps."""
+    ``mkt validate run chute``; ~50 min on two loaded cores for the three variants). Every
+    committed series was written every odd number of steps (the last two writes are the
+    two alternating states); the 25° nOuterCorrectors 2 one (steady, not alternating)
+    predates the record of their mean's difference."""
     for v in variants:
         if v not in VARIANT_SERIES:
             raise ValueError(f"variants: {v!r} must be one of {tuple(VARIANT_SERIES)}")
@@ -683,6 +669,5 @@ def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
             merge_series([verify_foam(ns=cfg["ns"], variant=v, end_time=cfg["end_time"],
                                       progress=progress, n_outer=cfg["n_outer"],
                                       tol=cfg["tol"], theta=cfg["theta"], workdir=wd,
-                                      nice=nice, compression_work=cfg.get(
-                                          "compression_work", "cellGradient"))])
+                                      nice=nice)])
     return load_convergence()

@@ -61,19 +61,6 @@ def check_cells_and_positive(case: Any, names: tuple[str, ...]) -> None:
             raise ValueError(f"{name} = {v!r} is outside the valid range (0, inf)")
 
 
-COMPRESSION_WORK = ("cellGradient", "faceFlux")
-"""The values of the RAS model's ``compressionWork`` keyword."""
-
-
-def check_compression_work(case: Any) -> None:
-    if case.compression_work not in COMPRESSION_WORK:
-        raise ValueError(f"compression_work = {case.compression_work!r} must be one of "
-                         f"{COMPRESSION_WORK}")
-    if case.compression_work != "cellGradient" and case.variant == "stock":
-        raise ValueError("compression_work = 'faceFlux' with variant = 'stock': stock "
-                         "kineticTheory has no compressionWork (valid: 'cellGradient')")
-
-
 @dataclass(frozen=True)
 class CouetteCase:
     """Set-up of one 1-D Couette run (SI units)."""
@@ -90,10 +77,6 @@ class CouetteCase:
     delta_t: float = 2e-3
     write_interval: float = 1.0
     theta_pressure_gradient: bool = True
-    compression_work: str = "cellGradient"
-    """``compressionWork`` of the ChialvoSundaresan RAS model: div(U) of the pressure work
-    from the cell velocity gradient ('cellGradient', the default, as kineticTheory) or
-    from the phase's face fluxes ('faceFlux')."""
     n_correctors: int = 1
     """PIMPLE nCorrectors: twoPhaseEulerFoam has no momentum predictor, so each
     corrector is one Jacobi sweep of the (implicit-in-name) viscous term."""
@@ -112,7 +95,6 @@ class CouetteCase:
             raise ValueError(f"variant = {self.variant!r} must be one of {bvp.VARIANTS}")
         if not (0 < self.phi_mean < 0.6):
             raise ValueError(f"phi_mean = {self.phi_mean!r} is outside the valid range (0, 0.6)")
-        check_compression_work(self)
         if self.Theta_wall is not None and not self.Theta_wall > 0:
             raise ValueError(f"Theta_wall = {self.Theta_wall!r} is outside the valid range "
                              f"(0, inf)")
@@ -158,7 +140,6 @@ RAS
         mu                      {c.mu!r};
         equilibrium             off;
         ThetaPressureGradient   {'on' if c.theta_pressure_gradient else 'off'};
-        compressionWork         {c.compression_work};
         conductivityCorrection  none;
         shearCorrection         {"shearRatio" if c.variant.endswith("shearRatio") else "none"};
         residualAlpha           1e-4;

@@ -63,17 +63,6 @@ namespace RASModels
 }
 
 
-const Foam::Enum
-<
-    Foam::RASModels::ChialvoSundaresanModel::compressionWorkType
->
-Foam::RASModels::ChialvoSundaresanModel::compressionWorkNames
-({
-    {compressionWorkType::cellGradient, "cellGradient"},
-    {compressionWorkType::faceFlux, "faceFlux"},
-});
-
-
 namespace
 {
     // The volScalarField of a registered diagnostic (written if asked)
@@ -111,14 +100,6 @@ void Foam::RASModels::ChialvoSundaresanModel::readCoeffs()
     equilibrium_ = dict.getOrDefault<Switch>("equilibrium", false);
     ThetaPressureGradient_ =
         dict.getOrDefault<Switch>("ThetaPressureGradient", false);
-    compressionWork_ =
-        mkt::getEnumOrDefault
-        (
-            dict,
-            "compressionWork",
-            compressionWorkNames,
-            compressionWorkType::cellGradient
-        );
     coeffs_.readConductivityCorrection(dict);
 
     // The packing limit and the onset of the frictional stress model:
@@ -395,7 +376,6 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
 
     equilibrium_(false),
     ThetaPressureGradient_(false),
-    compressionWork_(compressionWorkType::cellGradient),
     alphaMax_("alphaMax", dimless, 1),
     alphaMinFriction_("alphaMinFriction", dimless, 1),
     residualAlpha_("residualAlpha", dimless, 1e-4),
@@ -530,7 +510,6 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
                    coeffs_.conductivityCorrection()
                ]
             << ", ThetaPressureGradient " << ThetaPressureGradient_
-            << ", compressionWork " << compressionWorkNames[compressionWork_]
             << ", alphaMax " << alphaMax_.value()
             << ", alphaMinFriction " << alphaMinFriction_.value()
             << ", residualAlpha " << residualAlpha_.value()
@@ -822,19 +801,6 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
 
         fv::options& fvOptions(fv::options::New(mesh_));
 
-        // The pressure work p div(U) = PsCoeff div(U) Theta: div(U) of the
-        // cell velocities (as kineticTheory) or of the phase's face fluxes
-        // (compressionWork faceFlux: the divergence of the continuity
-        // equation, zero in a settled closed column whatever the
-        // reconstructed cell velocities; docs/validation.md section 3.4)
-        const volScalarField compressionCoeff
-        (
-            "compressionCoeff",
-            compressionWork_ == compressionWorkType::faceFlux
-          ? PsCoeff*fvc::div(phi_)
-          : (PsCoeff*I) && gradU
-        );
-
         // The granular temperature equation
         fvScalarMatrix ThetaEqn
         (
@@ -846,7 +812,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
             )
           - fvm::laplacian(kappa_, Theta_, "laplacian(kappa,Theta)")
          ==
-          - fvm::SuSp(compressionCoeff, Theta_)
+          - fvm::SuSp((PsCoeff*I) && gradU, Theta_)
           + (tau && gradU)
           + fvm::Sp(-gammaCoeff, Theta_)
           + fvm::Sp(-J1, Theta_)

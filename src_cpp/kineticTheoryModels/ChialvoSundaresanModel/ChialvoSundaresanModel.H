@@ -64,14 +64,6 @@ Description
           - laplacian(kappa, Theta)
         ==  - p div(U) + tau_inertial && grad(U) - Gamma - 3 K Theta + J2
 
-    The pressure work p div(U) takes div(U) from the cell-centred velocity
-    gradient, tr(grad(U)), as kineticTheory does (compressionWork
-    cellGradient, the default), or from the phase's face fluxes, fvc::div(phi)
-    (compressionWork faceFlux, beyond kineticTheory: the divergence the
-    phase-continuity equation and the bulk stress lambda div(phi) of this model
-    use; a settled closed column has zero face fluxes while its reconstructed
-    cell velocities need not vanish, docs/validation.md section 3.4).
-
     With "equilibrium on" the algebraic steady-shear temperature
     Theta = M (gammaDot d)^2, Eqs. (29), (30), is used instead. The
     conductivity is the Garzo-Dufty one times deltaLambda = 1 or deltaTau
@@ -163,22 +155,6 @@ class ChialvoSundaresanModel
         RASModel<EddyDiffusivity<phaseCompressibleTurbulenceModel>>
     >
 {
-
-public:
-
-    //- div(U) of the pressure work in the Theta equation
-    enum class compressionWorkType
-    {
-        cellGradient,   //!< tr(grad(U)) of the cell velocities (kineticTheory)
-        faceFlux        //!< fvc::div(phi) of the phase's face fluxes
-    };
-
-    //- The names of compressionWorkType (keyword compressionWork)
-    static const Enum<compressionWorkType> compressionWorkNames;
-
-
-private:
-
     // Private data
 
         // Input Fields
@@ -210,9 +186,6 @@ private:
             //- Add the part rho_s H grad(Theta) of grad(p) that the solver's
             //  phase-pressure term pPrime grad(alpha) leaves out
             Switch ThetaPressureGradient_;
-
-            //- div(U) of the pressure work p div(U) in the Theta equation
-            compressionWorkType compressionWork_;
 
             //- Maximum packing phase-fraction (frictional stress model)
             dimensionedScalar alphaMax_;
