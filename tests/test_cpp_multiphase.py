@@ -111,6 +111,50 @@ def test_two_identical_granular_phases_run_and_stay_equal(bed, tmp_path):
                                atol=1e-14)
 
 
+def _set_internal(path: Path, value: str) -> None:
+    s = path.read_text()
+    assert s.count("internalField       uniform 0;") == 1, path
+    path.write_text(s.replace("internalField       uniform 0;", f"internalField       uniform {value};"))
+
+
+def test_phase_pressure_derivative_uses_the_share_weighted_theta(bed, tmp_path):
+    """With N granular phases pPrime_k = rho_s Theta_mix dH/dphi(phi), Theta_mix =
+    sum_j alpha_j Theta_j/phi (docs/cpp.md; beyond the paper): the two identical phases of
+    the split bed started with Theta 1e-3 and 3e-3 m2/s2 (no friction, Table I so that
+    dH/dphi is the NumPy one of Eq. 4 with the g0 of Eq. 31). After one step the
+    written pPrime of the phase corrected last (particles2: its correct() sees both
+    phases' new Theta) equals rho_s Theta_mix dH/dphi from the written fields; negative
+    control: the phase's own Theta (the previous formula) is off by > 10 %."""
+    from mkt import model
+    from mkt.params import DEFAULT
+
+    case = _clone(bed, tmp_path / "mix")
+    for ph, th in (("particles1", "1e-3"), ("particles2", "3e-3")):
+        _set_internal(case / "0" / f"Theta.{ph}", th)
+        _coeffs_edit(case, ph, "shearCorrection         shearRatio;",
+                     "shearCorrection         none;")
+        _coeffs_edit(case, ph, "frictionalStressModel   JohnsonJackson;",
+                     "frictionalStressModel   none;")
+    set_control(case, end_time=DELTA_T, libs=[str(_lib())])
+    proc = run(case, [SOLVER], "log.solver")
+    assert solver_ok(proc.stdout)
+    t = time_dirs(case)[-1]
+    a1, a2 = (np.maximum(read_field(case, t, f"alpha.particles{k}"), 0.0) for k in (1, 2))
+    th1, th2 = (read_field(case, t, f"Theta.particles{k}") for k in (1, 2))
+    pp2 = read_field(case, t, "pPrime.particles2")
+    phi = a1 + a2
+    sel = (phi > 0.05) & (phi < 0.55)
+    assert sel.sum() > 100
+    phi, a1, a2, th1, th2, pp2 = (x[sel] for x in (phi, a1, a2, th1, th2, pp2))
+    mix = (a1 * th1 + a2 * th2) / phi
+    dH = model.H_prime(phi, 0.8, model.g0(phi, 0.3, DEFAULT, regularised=True),
+                       model.g0_prime(phi, 0.3, DEFAULT, regularised=True))
+    expect = 2500.0 * mix * dH
+    np.testing.assert_allclose(pp2, expect, rtol=1e-6)
+    own = 2500.0 * th2 * dH
+    assert np.min(np.abs(own / expect - 1.0)) > 0.1
+
+
 @pytest.mark.parametrize("what, old, new, expect", [
     ("missing", CONTINUOUS, "", "continuousPhase is required"),
     ("unknown", CONTINUOUS, CONTINUOUS.replace(" air;", " gas;"),

@@ -27,6 +27,7 @@ License
 #include "phasePairKey.H"
 #include "IOdictionary.H"
 #include "primitiveEntry.H"
+#include "mktFieldMap.H"
 
 // * * * * * * * * * * * * The drag of a phase pair  * * * * * * * * * * * * //
 
@@ -303,6 +304,71 @@ Foam::mkt::continuousPhase::solidsFraction() const
     }
 
     return tphi;
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::mkt::continuousPhase::mixtureTheta
+(
+    const volScalarField& phiS,
+    const volScalarField& Theta
+) const
+{
+    // Why: the force of the solids pressure reaches phase k as
+    // pPrime_k grad(alpha_k). With pPrime_k = rho Theta_k dH/dphi (each
+    // phase's own Theta) identical phases sum to the one-phase
+    // pPrime grad(phi), but a phase whose Theta differs gets a force on its
+    // own mass alpha_k rho_k that grows as Theta_k/alpha_k: a heated trace of
+    // one size in a bed of the other is accelerated without bound
+    // (binaryFluidisedBed stopped at 0.878 s so, docs/cpp.md). The kinetic
+    // pressure of the mixture is sum_k (alpha_k/phi) rho H Theta_k =
+    // rho H Theta_mix, so with Theta_mix in every pPrime_k the phases together
+    // feel d(p_mixture)/d(phi) grad(phi), identical phases are unchanged
+    // (Theta_mix = Theta), and a trace's own Theta enters with its small share.
+    const wordList& names = granularPhases();
+    if (names.size() < 2)
+    {
+        return tmp<volScalarField>(Theta);
+    }
+
+    const fvMesh& mesh = phase_.mesh();
+    const phaseSystem::phaseModelList& phases = phase_.fluid().phases();
+
+    tmp<volScalarField> tsum
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("alphaTheta", phase_.name()),
+            mesh,
+            dimensionedScalar(Theta.dimensions(), Zero)
+        )
+    );
+    volScalarField& sum = tsum.ref();
+    for (const word& n : names)
+    {
+        sum +=
+            max(phases[n], scalar(0))
+           *mesh.lookupObject<volScalarField>(IOobject::groupName("Theta", n));
+    }
+
+    tmp<volScalarField> tmix
+    (
+        volScalarField::New(IOobject::groupName("ThetaMixture", phase_.name()), Theta)
+    );
+    mkt::forEach
+    (
+        mkt::cellsAndFaces,
+        [](scalar& m, const scalar s, const scalar p)
+        {
+            if (p > 0)
+            {
+                m = s/p;
+            }
+        },
+        tmix.ref(),
+        sum,
+        phiS
+    );
+    return tmix;
 }
 
 

@@ -50,7 +50,11 @@ Description
       - U(): the continuous phase's velocity;
     and the solids fraction the closures see:
       - solidsFraction(): phi = the sum of alpha over the granular phases of
-        the system (those whose RAS model is ChialvoSundaresan), >= alpha.
+        the system (those whose RAS model is ChialvoSundaresan), >= alpha;
+      - mixtureTheta(): the share-weighted granular temperature of those
+        phases, Theta_mix = sum_j alpha_j Theta_j/phi, the Theta of the
+        phase-pressure derivative pPrime_k (beyond the paper: its theory is for
+        one material at one Theta; see the .C file and docs/cpp.md).
 
     Nothing else couples the granular phases: there is no collisional
     exchange of momentum or fluctuation energy between two granular phases
@@ -142,6 +146,16 @@ public:
 
         //- The names of the granular phases
         const wordList& granularPhases() const;
+
+        //- The share-weighted Theta of the granular phases,
+        //  sum_j max(alpha_j, 0) Theta_j/phi (phiS: the summed fraction;
+        //  Theta: the calling phase's, returned itself with one granular
+        //  phase and used where phi = 0)
+        tmp<volScalarField> mixtureTheta
+        (
+            const volScalarField& phiS,
+            const volScalarField& Theta
+        ) const;
 
         //- The source of Theta of this phase from collisions with the other
         //  granular phases: none (not in the paper); the place for such a

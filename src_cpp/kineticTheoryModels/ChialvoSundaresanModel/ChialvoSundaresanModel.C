@@ -601,10 +601,17 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
     // pPrime = rho_s Theta dH/dphi (exact derivative, g0' of Eq. 31, or of
     // the blended g0 with shearCorrection shearRatio at the cell's Theta and
     // gammaDot, that of the last correct()); with N granular phases at the
-    // summed fraction phi and without the share, so that
-    // sum_k pPrime_k grad(alpha_k) = pPrime grad(phi) for phases of one
-    // material at one Theta (docs/cpp.md)
+    // summed fraction phi, without the share and with the share-weighted
+    // Theta of the granular phases (beyond the paper), so that
+    // sum_k pPrime_k grad(alpha_k) = d(p_mixture)/d(phi) grad(phi), the
+    // one-phase pPrime grad(phi) for phases of one material at one Theta
+    // (docs/cpp.md)
     const volScalarField phiS(solidsFraction(alpha_));
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    tmp<volScalarField> tTheta(continuous_.mixtureTheta(phiS, Theta_));
+#else
+    tmp<volScalarField> tTheta(Theta_);
+#endif
     tmp<volScalarField> tda(phase_.d());
     tmp<volScalarField> tpPrime
     (
@@ -623,7 +630,7 @@ Foam::RASModels::ChialvoSundaresanModel::pPrime() const
                    *evaluateCellStatic(c, a, T, gd, d).s.dHdphi;
             },
             phiS,
-            Theta_,
+            tTheta(),
             rho_,
             gammaDot_,
             tda()
