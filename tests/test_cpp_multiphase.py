@@ -113,8 +113,9 @@ def test_two_identical_granular_phases_run_and_stay_equal(bed, tmp_path):
 
 def _set_internal(path: Path, value: str) -> None:
     s = path.read_text()
-    assert s.count("internalField       uniform 0;") == 1, path
-    path.write_text(s.replace("internalField       uniform 0;", f"internalField       uniform {value};"))
+    zero = "internalField       uniform 0;"
+    assert s.count(zero) == 1, path
+    path.write_text(s.replace(zero, f"internalField       uniform {value};"))
 
 
 def test_phase_pressure_derivative_uses_the_share_weighted_theta(bed, tmp_path):
