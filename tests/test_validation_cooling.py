@@ -78,6 +78,9 @@ def test_cli_json_and_exit_codes(tmp_path: Path) -> None:
     rot = [x for x in recs if x["quantity"] == "Tr_over_T_end"]
     assert {x["model"] for x in rot} == {cooling.ROUGH}
     assert len(rot) == sum(x["model"] == cooling.ROUGH for x in recs) // 2
+    r = subprocess.run([*MKT, "validate", "report", "cooling", "--no-figures"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0 and "roughSpheres: T_r/T at the window's end" in r.stdout, r.stdout
     r = subprocess.run([*MKT, "validate", "report", "nope"], capture_output=True, text=True,
                        cwd=ROOT)
     assert r.returncode == 2 and "nope" in r.stderr and "cooling" in r.stderr

@@ -141,6 +141,7 @@ class FrictionalGas:
 
     @classmethod
     def contact(cls, e: float, mu: float, kt_over_kn: float = KT_OVER_KN) -> "FrictionalGas":
+        """The spring–dashpot–Coulomb contact of the module doc (:func:`beta_contact`)."""
         return cls(e, mu, beta_contact(PSI_GRID, e, mu, kt_over_kn))
 
     @classmethod

@@ -384,6 +384,11 @@ def summary(recs: list[Record]) -> str:
             lines.append(f"{m:6s}: s* rel. error {100 * min(errs):+.1f} % ... "
                          f"{100 * max(errs):+.1f} % (worst {100 * worst:+.1f} %, "
                          f"median |err| {100 * float(np.median(np.abs(errs))):.1f} %)")
+    rot = [r.rel_error for r in recs if r.model == ROUGH and r.quantity == "Tr_over_T_end"
+           and r.state.get("mu", 0) > 0 and r.rel_error is not None]
+    if rot:
+        lines.append(f"{ROUGH}: T_r/T at the window's end, rel. error {100 * min(rot):+.1f} % "
+                     f"... {100 * max(rot):+.1f} % over {len(rot)} frictional points")
     return "\n".join(lines) + ("\n" if lines else "")
 
 
