@@ -54,7 +54,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -216,11 +216,16 @@ class FrictionalGas:
         rho = y[1] * y[0] ** 2
         return slope, float(rho[0]), float(rho[-1])
 
+    @cached_property
+    def _table(self) -> tuple[Array, Array, Array]:
+        """(ρ, a_T, a_R) on the grid the ODE interpolates (computed once per gas)."""
+        grid = np.geomspace(1e-3, 1e3, 240)
+        return (grid, *self.factors(grid))
+
     def _solve(self, rho0: float, s_gd: float, t_end: float | None,
                events: tuple[float, float] | None = None):
         from scipy.integrate import solve_ivp
-        grid = np.geomspace(1e-3, 1e3, 240)
-        aT, aR = self.factors(grid)
+        grid, aT, aR = self._table
 
         def rhs(_t: float, y: Array) -> list[float]:
             u, tr = y                                     # u = T^(−1/2), T_r

@@ -42,6 +42,7 @@ closed form, tests/test_validation_cooling.py).
 """
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 from typing import Any
@@ -129,16 +130,24 @@ def rough_prediction(point: dict[str, Any]) -> dict[str, float]:
     least-squares slope over each replica's fit window) and T_r/T at the windows' start
     and end (means), from T_r0/T0 = the run's rot_ratio.  Frictionless points: GD exactly
     (a_T = 1, a_R = 0)."""
-    from ..rough_spheres import gas
     st = point["state"]
-    s_gd = s_star("GD", st["phi"], st["e"], st["mu"])
-    rho0 = float(point["metadata"]["settings"]["rot_ratio"])
-    fits = [r["fit"] for r in point["replicas"] if r.get("fit")]
-    g = gas(float(st["e"]), float(st["mu"]))
-    out = [g.cooling(rho0, (f["growth_start"], f["growth_end"]), s_gd) for f in fits]
-    return {"s_star": float(np.mean([o[0] for o in out])),
-            "Tr_over_T_start": float(np.mean([o[1] for o in out])),
-            "Tr_over_T_end": float(np.mean([o[2] for o in out]))}
+    windows = tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
+                    for r in point["replicas"] if r.get("fit"))
+    return dict(_rough_prediction(float(st["phi"]), float(st["e"]), float(st["mu"]),
+                                  float(point["metadata"]["settings"]["rot_ratio"]), windows))
+
+
+@functools.lru_cache(maxsize=256)
+def _rough_prediction(phi: float, e: float, mu: float, rho0: float,
+                      windows: tuple[tuple[float, float], ...]) -> tuple[tuple[str, float], ...]:
+    """:func:`rough_prediction` of a run's state and fit windows (cached: the records, the
+    figures and the docs' table all ask for it)."""
+    from ..rough_spheres import gas
+    s_gd = s_star("GD", phi, e, mu)
+    out = [gas(e, mu).cooling(rho0, w, s_gd) for w in windows]
+    return (("s_star", float(np.mean([o[0] for o in out]))),
+            ("Tr_over_T_start", float(np.mean([o[1] for o in out]))),
+            ("Tr_over_T_end", float(np.mean([o[2] for o in out]))))
 
 
 def dem_rotation(point: dict[str, Any]) -> tuple[float, float | None]:
@@ -317,10 +326,10 @@ def plot_rotation(points: list[dict[str, Any]], path: Path) -> Path:
                     color=plt.cm.viridis(k / max(len(sel) - 1, 1)),
                     label=f"DEM φ = {p['state']['phi']}")
         rho0 = float(sel[0]["metadata"]["settings"]["rot_ratio"])
-        t = np.linspace(0.0, 4.0, 400)
-        T, Tr = gas(float(e), float(mu)).history(rho0, t)
+        g = gas(float(e), float(mu))
+        T, Tr = g.history(rho0, np.linspace(0.0, 4.0, 400))
         ax.plot(T ** -0.5, Tr / T, "k-", lw=1.5, label=ROUGH)
-        hcs = gas(float(e), float(mu)).hcs_rho()
+        hcs = g.hcs_rho()
         if hcs is not None:
             ax.axhline(hcs, color="k", ls=":", lw=1, label="its HCS")
         ax.set_xlim(1.0, 4.0)

@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 
 from ..fileio import save_figure
-from . import bvp, flow_data
+from . import bvp, flow_data, foam1d
 from .records import Record
 
 CASE = "couette"
@@ -281,7 +281,6 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
         n0 = np.array([min(r["n"] for s in conv["series"] for r in s["rows"]),
                        max(r["n"] for s in conv["series"] for r in s["rows"])], dtype=float)
         ax.loglog(n0, 1e-2 * (n0 / n0[0]) ** -2, "k:", label="slope −2")
-    from . import foam1d
     foam1d.mesh_refinement_axis(ax, sorted({r["n"] for s in conv.get("series", [])
                                             for r in s["rows"]}))
     ax.set_xlabel("cells across the gap N")
@@ -314,7 +313,6 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
     state of the previous one (grid sequencing); the steadiness (largest relative change
     over the last 0.5 s) is recorded with the errors.
     """
-    from . import foam1d
     s = FOAM_SET
     m = bvp.material(variant, s["e"], s["mu"])
     hom = bvp.couette_homogeneous(m, s["h"], s["U"], s["phi_mean"])
@@ -366,13 +364,11 @@ def verify_foam(ns=(25, 50, 100, 200, 400), variant: str = "paper",
 
 def load_convergence(path: Path = CONVERGENCE) -> dict[str, Any]:
     """The committed convergence table (:func:`foam1d.read_convergence`)."""
-    from . import foam1d
     return foam1d.read_convergence(path)
 
 
 def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> None:
     """Write the series (:func:`foam1d.write_convergence`)."""
-    from . import foam1d
     foam1d.write_convergence(series, path)
 
 

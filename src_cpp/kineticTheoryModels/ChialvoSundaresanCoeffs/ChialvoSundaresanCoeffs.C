@@ -246,10 +246,10 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
     // shearRatio and the g0 of the Torquato radial model, needs phic above
     // its freezing point phif (plus the regularisation's width): refused
     // below, rather than a silent fallback (as params.Parameters in NumPy)
+    const scalar phif = ChialvoSundaresanClosures::phifTorquato;
+    const scalar lim = phif + c.deltaPhiReg;
     forAll(phicTable_, i)
     {
-        const scalar lim =
-            ChialvoSundaresanClosures::phifTorquato + c.deltaPhiReg;
         if (!(phicTable_[i] > lim))
         {
             mkt::fatalKeyword
@@ -259,7 +259,8 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
                 "phicTable = " + mkt::toString(phicTable_) + ": node "
               + std::to_string(i) + " = " + mkt::toString(phicTable_[i])
               + " must be > phif + deltaPhiReg = " + mkt::toString(lim)
-              + " (Torquato's g0, Eq. 12, freezing point phif = 0.49)"
+              + " (Torquato's g0, Eq. 12, freezing point phif = "
+              + mkt::toString(phif) + ")"
             );
         }
     }
