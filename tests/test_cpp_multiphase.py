@@ -304,7 +304,9 @@ def test_split_phase_invariance_first_steps(tmp_path):
         # bed without enduring-contact friction; with the Johnson-Jackson stress on the
         # summed fraction (from phi = 0.5, as the one-phase bed) 10 steps gave sum alpha
         # 3.0e-5, dp 3.6e-6, Theta in the bed 1e-3 with nAlphaSubCycles 2, and 8.4e-6,
-        # 1.2e-6, 1.8e-4 with 1 (within it up to 5 steps)
+        # 1.2e-6, 1.8e-4 with 1 (within it up to 5 steps); with every absolute fraction
+        # halved (split_thresholds) 3.3e-6, 0, 8.3e-5 (2026-12-21; the cause of the rest
+        # is open)
         pytest.xfail(f"split invariance outside the stated tolerance: {res['vs_one_phase_multiphase'][0]}")
 
 

@@ -1,5 +1,6 @@
 """The split bed's Johnson–Jackson settings: one phase's frictional stress on the summed
-solids fraction of identical phases (mkt.cases.multiphase.split_johnson_jackson).
+solids fraction of identical phases (mkt.cases.multiphase.split_johnson_jackson), and
+its absolute-fraction thresholds (mkt.cases.multiphase.split_thresholds).
 
 The truth is OpenFOAM v1912's JohnsonJackson frictional model, re-implemented here from
 its source (JohnsonJacksonFrictionalStress.C of the reacting family): the per-phase
@@ -11,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mkt.cases.multiphase import check_split_friction, split_johnson_jackson
+from mkt.cases.multiphase import (check_split_friction, check_split_thresholds,
+                                  split_johnson_jackson, split_thresholds)
 from mkt.cases.run import TUTORIALS
 
 # the stock coefficients of tutorials/reactingFluidisedBed
@@ -66,3 +68,59 @@ def test_the_shipped_split_bed_has_the_reference_friction_on_the_sum(tmp_path):
     with pytest.raises(ValueError, match="alphaMinFriction"):
         check_split_friction(TUTORIALS / "reactingFluidisedBed", TUTORIALS / "binaryFluidisedBed",
                              phases=("small", "large"))
+
+
+# The clipped terms of reactingMultiphaseEulerFoam v1912 and the library, written from
+# their sources, as functions of (alpha, threshold): each phase's term at alpha_k = phi/n
+# must be 1/n of the one-phase term at phi.
+CLIPPED = {
+    # dragModel::K: max(alpha_d, residualAlpha) K_i (K_i fixed at fixed alpha_c)
+    "residualAlpha": lambda a, r: np.maximum(a, r),
+    # the momentum equation's residual term max(residualAlpha - alpha, 0) rho/dt
+    "residualAlpha (momentum)": lambda a, r: np.maximum(r - a, 0.0),
+    # RanzMarshall::K: 6 max(alpha_d, residualAlpha) kappa Nu/d^2
+    "heatTransferResidualAlpha": lambda a, r: np.maximum(a, r),
+    # ChialvoSundaresanModel J2 = 0.25 K^2 d |dU|^2/(max(alpha, residualAlpha) rho ...),
+    # K = max(alpha, 1e-6) K_i of the phase's drag (its own residual, halved too)
+    "rasResidualAlpha": lambda a, r: np.maximum(a, r * 1e-2) ** 2 / np.maximum(a, r),
+}
+
+
+@pytest.mark.parametrize("term", sorted(CLIPPED))
+@pytest.mark.parametrize("n", [2, 3])
+def test_thresholds_over_n_split_every_clipped_term_exactly(term, n):
+    f = CLIPPED[term]
+    r = 1e-4
+    phi = np.concatenate([[0.0], np.geomspace(1e-9, 1e-2, 300)])   # both sides of r
+    np.testing.assert_allclose(f(phi / n, r / n), f(phi, r) / n, rtol=1e-12, atol=0)
+    # negative control: the one-phase threshold on each phase is not the split
+    bad = np.abs(f(phi / n, r) - f(phi, r) / n) > 1e-3 * np.abs(f(phi, r) / n)
+    assert np.count_nonzero(bad) > 10
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_prt_over_n_gives_each_phase_its_share_of_the_heat_flux(n):
+    """EddyDiffusivity alpha_t = rho nu_t/Prt with a kinetic-theory nu_t that carries
+    alpha (nu_t,k = nu_t/n), and the energy equation's laplacian(alpha alpha_eff, h):
+    alpha_k (a + rho nu_t,k/Prt_k) = (alpha (a + rho nu_t/Prt))/n only with Prt/n."""
+    phi, a, rho, nut, prt = 0.5, 2e-5, 2500.0, 0.3, 1.0
+    one = phi * (a + rho * nut / prt)
+    assert (phi / n) * (a + rho * (nut / n) / (prt / n)) == pytest.approx(one / n, rel=1e-14)
+    assert (phi / n) * (a + rho * (nut / n) / prt) != pytest.approx(one / n, rel=1e-3)
+
+
+def test_the_shipped_split_bed_has_the_reference_thresholds_over_two():
+    want = check_split_thresholds(TUTORIALS / "reactingFluidisedBed",
+                                  TUTORIALS / "multiphaseFluidisedBed")
+    assert want == pytest.approx({"residualAlpha": 5e-7, "alphaMax": 0.31,
+                                  "heatTransferResidualAlpha": 5e-5,
+                                  "rasResidualAlpha": 5e-5, "Prt": 0.5}, rel=1e-12)
+    # negative control: the binary bed keeps the one-phase values on each phase
+    with pytest.raises(ValueError, match="phase small residualAlpha = 1e-06, expected 5e-07"):
+        check_split_thresholds(TUTORIALS / "reactingFluidisedBed",
+                               TUTORIALS / "binaryFluidisedBed", phases=("small", "large"))
+
+
+def test_split_thresholds_bad_number_of_phases():
+    with pytest.raises(ValueError, match="n = 0"):
+        split_thresholds({"Prt": 1.0}, 0)

@@ -35,7 +35,7 @@ from .. import foam
 
 __all__ = ["SPLIT_PHASES", "BINARY_PHASES", "one_phase_multiphase_case", "split_invariance",
            "segregation_index", "phase_profiles", "split_johnson_jackson", "check_split_friction",
-           "split_statistics", "check_alpha_subcycles"]
+           "split_thresholds", "check_split_thresholds", "split_statistics", "check_alpha_subcycles"]
 
 SPLIT_PHASES = ("particles1", "particles2")
 """The two identical granular phases of tutorials/multiphaseFluidisedBed."""
@@ -159,6 +159,79 @@ def check_split_friction(reference: Path, split: Path, phases: tuple[str, ...] =
                 raise ValueError(f"{split}: turbulenceProperties.{k} {key} = {got[key]:g}, "
                                  f"expected {value:g} (the reference's Johnson-Jackson stress "
                                  f"on the summed fraction of {len(phases)} identical phases)")
+    return want
+
+
+RAS_RESIDUAL_ALPHA = 1e-4
+"""ChialvoSundaresanCoeffs ``residualAlpha`` when absent (the C++ default)."""
+EDDY_PRT = 1.0
+"""``Prt`` of OpenFOAM's EddyDiffusivity when absent from the RAS coefficients."""
+
+
+def split_thresholds(reference: dict[str, float], n: int) -> dict[str, float]:
+    """Per-phase absolute-fraction settings of ``n`` identical granular phases that
+    make each phase exactly 1/n of the one-phase bed with settings ``reference``:
+    every value divided by n.
+
+    Why each (reactingMultiphaseEulerFoam v1912 and the library; all are terms
+    homogeneous of degree 1 in (α, threshold), so α_k = φ/n with threshold/n gives
+    exactly 1/n of the one-phase term, and with the one-phase threshold it does not
+    where α is near it):
+
+    * ``residualAlpha`` (phaseProperties): the drag K = max(α_d, residualAlpha) K_i and
+      the momentum equation's max(residualAlpha − α, 0) ρ/Δt;
+    * ``alphaMax`` (phaseProperties): the per-phase upper bound of MULES;
+    * ``heatTransferResidualAlpha``: RanzMarshall's K = 6 max(α_d, residualAlpha) κ Nu/d²;
+    * ``rasResidualAlpha``: the drag production J2 ∝ K²/max(α, residualAlpha) of the
+      Θ equation (ChialvoSundaresanCoeffs ``residualAlpha``);
+    * ``Prt``: EddyDiffusivity's α_t = ρ ν_t/Prt, where ν_t of a kinetic-theory model
+      already carries α (its stress is ρ ν_t ∇U), and the phase energy equation
+      multiplies by α again (laplacian(α α_eff, h)): with ν_t,k = ν_t/n, Prt/n gives
+      α_t,k = α_t, so the phase's heat flux is 1/n of the one-phase one.
+    """
+    if not (isinstance(n, int) and n >= 1):
+        raise ValueError(f"split_thresholds: n = {n!r}, must be an integer >= 1")
+    return {key: value / n for key, value in reference.items()}
+
+
+def _threshold_settings(case: Path, phase: str, continuous: str = "air") -> dict[str, float]:
+    from foamlib import FoamFile
+
+    c = Path(case) / "constant"
+    pp = FoamFile(c / "phaseProperties")
+    text = (c / "phaseProperties").read_text()
+    m = re.search(r"heatTransfer\s*\(.*?\(\s*" + re.escape(phase) + r"\s+in\s+"
+                  + re.escape(continuous) + r"\s*\)\s*\{([^}]*)\}", text, re.S)
+    if m is None:
+        raise ValueError(f"{c / 'phaseProperties'}: no heatTransfer entry "
+                         f"({phase} in {continuous})")
+    r = re.search(r"residualAlpha\s+([^;\s]+)\s*;", m.group(1))
+    if r is None:
+        raise ValueError(f"{c / 'phaseProperties'}: heatTransfer ({phase} in {continuous}) "
+                         "has no residualAlpha")
+    ras = FoamFile(c / f"turbulenceProperties.{phase}")[_JJ]
+    return {"residualAlpha": float(pp[phase]["residualAlpha"]),
+            "alphaMax": float(pp[phase]["alphaMax"]),
+            "heatTransferResidualAlpha": float(r.group(1)),
+            "rasResidualAlpha": float(ras.get("residualAlpha", RAS_RESIDUAL_ALPHA)),
+            "Prt": float(ras.get("Prt", EDDY_PRT))}
+
+
+def check_split_thresholds(reference: Path, split: Path, phases: tuple[str, ...] = SPLIT_PHASES,
+                           one_phase: str = "particles", rtol: float = 1e-12) -> dict[str, float]:
+    """The split bed's absolute-fraction settings are the one-phase ``reference``
+    bed's divided by the number of phases (:func:`split_thresholds`); ValueError
+    naming the phase, the keyword, its value and the expected one otherwise. Returns
+    the expected per-phase settings."""
+    want = split_thresholds(_threshold_settings(reference, one_phase), len(phases))
+    for k in phases:
+        got = _threshold_settings(split, k)
+        for key, value in want.items():
+            if abs(got[key] - value) > rtol * abs(value):
+                raise ValueError(f"{split}: phase {k} {key} = {got[key]:g}, expected "
+                                 f"{value:g} (the reference's {one_phase} value / "
+                                 f"{len(phases)} for {len(phases)} identical phases: "
+                                 "mkt.cases.multiphase.split_thresholds)")
     return want
 
 
@@ -445,10 +518,14 @@ one-phase bed in the same solver: Σα to 1e-6 (absolute, every cell), Δp to 1e
 round-off: the N-phase model is exactly split-invariant (two identical phases carry
 exactly half of every term, and they stay bit-identical to each other), but the
 interfacial models and the solver clip α at residual values (drag K ∝ max(α_d,
-residualAlpha), the drag production J2 ∝ 1/max(α, 1e-4), the heat transfer's
+residualAlpha), the drag production J2 ∝ 1/max(α, residualAlpha), the heat transfer's
 residualAlpha, the per-phase MULES bound alphaMax), which is not linear in α in the
 nearly empty cells of the freeboard and the bed surface; the difference grows from
-there (measured in docs/cpp.md)."""
+there. The tolerance was set from the frictionless split bed, which then kept the
+one-phase thresholds on each phase. The shipped split bed now halves them
+(:func:`split_thresholds`), and 10 steps still give Σα 3.3e-6. The rest of the
+difference starts at the bed surface, and it is not the linear solvers' tolerance.
+Its cause is open (docs/cpp.md). The tolerance is kept, not loosened."""
 
 
 def run_split_check(work: Path, end_time: float = 0.002, write_interval: float = 0.002,
@@ -467,6 +544,7 @@ def run_split_check(work: Path, end_time: float = 0.002, write_interval: float =
     # compare like with like: the split bed's Johnson-Jackson stress is the one-phase
     # bed's on the summed fraction (each phase's stock model sees its own alpha)
     check_split_friction(TUTORIALS / "reactingFluidisedBed", TUTORIALS / "multiphaseFluidisedBed")
+    check_split_thresholds(TUTORIALS / "reactingFluidisedBed", TUTORIALS / "multiphaseFluidisedBed")
     check_alpha_subcycles(TUTORIALS / "multiphaseFluidisedBed")
     run_case("reactingFluidisedBed", work / "reacting", end_time=end_time,
              write_interval=write_interval, progress=progress)
