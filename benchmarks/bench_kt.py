@@ -19,10 +19,18 @@ them one after the other instead). The ratio reported is the median of the
 per-pair ratios; the ratio of the fastest runs of each model and the wall-clock
 ratios (``ClockTime``) are printed too.
 
+With ``--instructions`` the three (stock, CS-none, CS-shearRatio) run under valgrind's
+callgrind instead, and the instructions executed per step are compared: a count the
+load of the machine does not change (the CPU-time ratios spread by +-8 % per repeat
+even on an idle machine), with the RAS model's own ``correct()`` share and the linear
+solvers' iterations per step, so that a difference can be told apart as closure code
+or as a changed flow.
+
 Usage:
     python benchmarks/bench_kt.py [--family twoPhaseEulerFoam] [--steps 300]
                                   [--repeats 3] [--skip 20] [--keep DIR]
                                   [--sequential] [--shear-correction]
+    python benchmarks/bench_kt.py --instructions [--steps 60] [--skip 20]
 Needs the installed Debian OpenFOAM v1912 and the plug-in in platform/lib
 (``bash scripts/setup.sh``).
 """
@@ -63,7 +71,9 @@ def time_per_step(log: str, skip: int) -> tuple[float, float, int]:
 
 
 def run_case(base: Path, work: Path, family: str, name: str, model: str,
-             steps: int) -> str:
+             steps: int, prefix: list[str] | None = None) -> str:
+    """Run ``model`` for ``steps`` time steps in a clone of ``base``; the solver log.
+    ``prefix``: a command the solver runs under (e.g. valgrind)."""
     case = clone(base, work / name)
     end = steps * DELTA_T
     # no output during the timed steps except at the end
@@ -75,7 +85,11 @@ def run_case(base: Path, work: Path, family: str, name: str, model: str,
         sc = SHEAR[model]
         write_turbulence(case, cs_ras(CS_COEFFS + ("" if sc is None else
                                                    f"        shearCorrection {sc};\n")))
-    proc = run(case, [FAMILIES[family]["solver"]], "log.solver")
+    cmd = [FAMILIES[family]["solver"]]
+    if prefix:
+        cmd = [a.replace("{case}", str(case)) for a in prefix] + cmd
+    proc = run(case, cmd, "log.solver", timeout=4 * 3600,
+               env={"FOAM_SIGFPE": "false"} if prefix else None)
     if not solver_ok(proc.stdout):
         raise RuntimeError(f"{name} did not finish: see {case}/log.solver")
     return proc.stdout
@@ -94,11 +108,21 @@ def main(argv: list[str] | None = None) -> int:
                     help="three runs per repeat: stock, ChialvoSundaresan with "
                          "shearCorrection none (Table I) and with shearRatio, one after "
                          "the other (implies --sequential)")
+    ap.add_argument("--instructions", action="store_true",
+                    help="instructions per step under valgrind's callgrind (stock, "
+                         "CS-none, CS-shearRatio), a count the machine's load does not "
+                         "change; --steps timed steps after --skip (--steps 60 --skip 20: "
+                         "~15 min on 2 cores)")
     args = ap.parse_args(argv)
-    if args.steps <= args.skip + 1:
+    if args.instructions:
+        if args.steps < 1:
+            ap.error(f"--steps = {args.steps} must be at least 1 with --instructions")
+    elif args.steps <= args.skip + 1:
         ap.error("--steps must exceed --skip + 1")
     if args.repeats < 1:
         ap.error("--repeats must be at least 1")
+    if args.instructions:
+        return instructions_benchmark(args)
     if args.shear_correction:
         return shear_correction_benchmark(args)
 
@@ -197,6 +221,104 @@ def shear_correction_benchmark(args: argparse.Namespace) -> int:
         print(f"{a}/{b}: per-repeat CPU " + ", ".join(f"{x:.3f}" for x in rc)
               + f"; median CPU {statistics.median(rc):.3f}, wall {statistics.median(rw):.3f}"
               f", fastest runs {fastest:.3f}")
+    return 0
+
+
+CALLGRIND = ["valgrind", "--tool=callgrind", "--callgrind-out-file={case}/callgrind.out"]
+
+
+def callgrind_total(path: Path) -> int:
+    """Instructions executed (Ir) of a callgrind output file: its ``summary:`` line
+    (older valgrind: ``totals:``)."""
+    for line in path.read_text().splitlines():
+        if line.startswith(("summary:", "totals:")):
+            return int(line.split()[1])
+    raise RuntimeError(f"{path}: no summary line (did valgrind finish?)")
+
+
+def solver_iterations(log: str) -> int:
+    """Linear-solver iterations of a solver log, summed over every solve."""
+    return sum(int(m) for m in re.findall(r"No Iterations (\d+)", log))
+
+
+def correct_instructions(path: Path) -> int:
+    """Inclusive instructions of the RAS model's ``correct()`` (ChialvoSundaresanModel or
+    stock kineticTheoryModel) in a callgrind output file, by ``callgrind_annotate
+    --inclusive=yes``; 0 if neither is listed."""
+    import subprocess
+    out = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(path)],
+                         capture_output=True, text=True, check=True).stdout
+    for line in out.splitlines():
+        if re.search(r"RASModels::(ChialvoSundaresanModel|kineticTheoryModel)::correct\(\)", line):
+            return int(line.split()[0].replace(",", ""))
+    return 0
+
+
+def instructions_benchmark(args: argparse.Namespace) -> int:
+    """Instructions per time step of stock, CS-none and CS-shearRatio, counted by
+    callgrind: each model runs twice from the same start, for ``skip`` and for
+    ``skip + steps`` steps; per step = (I_long - I_short)/steps, so start-up, mesh and
+    field reading cancel. A count of what the CPU executes, repeatable to ~1e-4
+    whatever else the machine does (the wall-time ratios of the other
+    modes carry +-8 % per repeat here); it does not see memory stalls, which a
+    closure evaluated cell by cell does not change much."""
+    import shutil
+    if shutil.which("valgrind") is None:
+        print("bench_kt.py: --instructions needs valgrind (apt-get install valgrind)",
+              file=sys.stderr)
+        return 2
+    models = ("stock", "CS-none", "CS-shearRatio")
+    per_step: dict[str, float] = {}
+    with tempfile.TemporaryDirectory(prefix="bench_kt_") as tmp:
+        work = args.keep or Path(tmp)
+        work.mkdir(parents=True, exist_ok=True)
+        base = copy_tutorial(args.family, work / "base")
+        counts: dict[tuple[str, int], int] = {}
+        iters: dict[tuple[str, int], int] = {}
+        ras: dict[tuple[str, int], int] = {}
+        errors: list[BaseException] = []
+
+        def one(m: str, n: int) -> None:
+            try:
+                name = f"{m}_{n}"
+                log = run_case(base, work, args.family, name, m, n, prefix=CALLGRIND)
+                steps = len(re.findall(r"^ExecutionTime = ", log, flags=re.M))
+                if steps != n:
+                    raise RuntimeError(f"{name}: {steps} steps in the log, expected {n}")
+                out = work / name / "callgrind.out"
+                counts[(m, n)] = callgrind_total(out)
+                iters[(m, n)] = solver_iterations(log)
+                ras[(m, n)] = correct_instructions(out)
+                print(f"  {m:14s} {n:4d} steps: {counts[(m, n)]:.6e} instructions, "
+                      f"{iters[(m, n)]} solver iterations", flush=True)
+            except BaseException as exc:  # reported below
+                errors.append(exc)
+
+        jobs = [(m, n) for m in models for n in (max(args.skip, 1), args.skip + args.steps)]
+        for i in range(0, len(jobs), 2):          # two at a time, one per core
+            threads = [threading.Thread(target=one, args=job) for job in jobs[i:i + 2]]
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            if errors:
+                raise errors[0]
+        n0 = max(args.skip, 1)
+        n1 = args.skip + args.steps
+        for m in models:
+            per_step[m] = (counts[(m, n1)] - counts[(m, n0)]) / (n1 - n0)
+    print()
+    print(f"family: {args.family}; instructions per step over steps {n0 + 1}-{n1} "
+          f"(callgrind, runs of {n0} and {n1} steps)")
+    for m in models:
+        ras_step = (ras[(m, n1)] - ras[(m, n0)]) / (n1 - n0)
+        it = (iters[(m, n1)] - iters[(m, n0)]) / (n1 - n0)
+        print(f"{m:14s} {per_step[m]:.6e} instructions/step, of which the RAS model's "
+              f"correct() {ras_step:.4e} ({100 * ras_step / per_step[m]:.2f} %); "
+              f"{it:.2f} solver iterations/step")
+    for a, b in (("CS-shearRatio", "CS-none"), ("CS-none", "stock"),
+                 ("CS-shearRatio", "stock")):
+        print(f"{a}/{b}: {per_step[a] / per_step[b]:.4f}")
     return 0
 
 
