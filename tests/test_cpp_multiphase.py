@@ -299,6 +299,11 @@ def test_split_phase_invariance_first_steps(tmp_path):
     # the two-phase solver's alpha algorithm differs (implicit phase pressure): a larger
     # difference there is expected (and shows the comparison is not vacuous)
     assert res["vs_reactingTwoPhaseEulerFoam"][0]["dp_rel"] > 1e-4
+    # where there are no solids (phi = 0, the freeboard) each of the n phases takes the
+    # share 1/n of the closures at phiMin, so Theta there is the one-phase Theta too:
+    # max |dTheta|/max Theta over every cell 3.4e-5 after 10 steps; with the share 1
+    # of each phase there (before 2026-12-21) 1.7e-2, from the empty cells
+    assert res["vs_one_phase_multiphase"][0]["theta_max_rel"] < 1e-3
     if not res["passed"]:
         # known and open (docs/cpp.md): the stated tolerance was measured on the split
         # bed without enduring-contact friction; with the Johnson-Jackson stress on the

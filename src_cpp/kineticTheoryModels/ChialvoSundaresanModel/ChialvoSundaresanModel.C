@@ -207,17 +207,18 @@ Foam::RASModels::ChialvoSundaresanModel::share
         )
     );
 #if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
-    // w = alpha/phi; 1 where there are no solids (phi = 0: the closures at
-    // the floor phiMin, as with one granular phase)
+    // w = alpha/phi; where there are no solids (phi = 0) the closures are
+    // those at the floor phiMin, shared equally by the n granular phases,
+    // w = 1/n: then the phases together carry the one-phase closures there
+    // as everywhere else (n identical phases are exactly the one-phase bed,
+    // docs/cpp.md), and one granular phase keeps w = 1
+    const scalar wEmpty = 1.0/max(continuous_.granularPhases().size(), 1);
     mkt::forEach
     (
         mkt::cellsAndFaces,
-        [](scalar& w, const scalar a, const scalar p)
+        [wEmpty](scalar& w, const scalar a, const scalar p)
         {
-            if (p > 0)
-            {
-                w = max(a, 0.0)/p;
-            }
+            w = p > 0 ? max(a, 0.0)/p : wEmpty;
         },
         tw.ref(),
         alpha,
