@@ -70,6 +70,30 @@ def time_per_step(log: str, skip: int) -> tuple[float, float, int]:
     return ((cpu[-1] - cpu[skip]) / steps, (wall[-1] - wall[skip]) / steps, steps)
 
 
+def run_jobs(target, jobs: list[tuple], parallel: bool = True) -> None:
+    """Call ``target(*job)`` for every job, all at once in threads (``parallel``) or one
+    after the other; every job runs even if one fails, then the first error is raised."""
+    errors: list[BaseException] = []
+
+    def call(job: tuple) -> None:
+        try:
+            target(*job)
+        except BaseException as exc:  # re-raised below, after every job has run
+            errors.append(exc)
+
+    if parallel:
+        threads = [threading.Thread(target=call, args=(job,)) for job in jobs]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    else:
+        for job in jobs:
+            call(job)
+    if errors:
+        raise errors[0]
+
+
 def run_case(base: Path, work: Path, family: str, name: str, model: str,
              steps: int, prefix: list[str] | None = None) -> str:
     """Run ``model`` for ``steps`` time steps in a clone of ``base``; the solver log.
@@ -134,26 +158,13 @@ def main(argv: list[str] | None = None) -> int:
         models = ("stock", "ChialvoSundaresan")
         for r in range(args.repeats):
             logs: dict[str, str] = {}
-            errors: list[BaseException] = []
 
             def one(model: str, r: int = r) -> None:
-                try:
-                    logs[model] = run_case(base, work, args.family, f"{model}_{r}", model,
-                                           args.steps)
-                except BaseException as exc:  # reported below
-                    errors.append(exc)
+                logs[model] = run_case(base, work, args.family, f"{model}_{r}", model,
+                                       args.steps)
 
-            if args.sequential:
-                for m in (models if r % 2 == 0 else models[::-1]):
-                    one(m)
-            else:
-                threads = [threading.Thread(target=one, args=(m,)) for m in models]
-                for t in threads:
-                    t.start()
-                for t in threads:
-                    t.join()
-            if errors:
-                raise errors[0]
+            order = models if not args.sequential or r % 2 == 0 else models[::-1]
+            run_jobs(one, [(m,) for m in order], parallel=not args.sequential)
             pair = {m: time_per_step(logs[m], args.skip) for m in models}
             for m in models:
                 cpu, wall, n = pair[m]
@@ -260,8 +271,7 @@ def instructions_benchmark(args: argparse.Namespace) -> int:
     ``skip + steps`` steps; per step = (I_long - I_short)/steps, so start-up, mesh and
     field reading cancel. A count of what the CPU executes, repeatable to ~1e-4
     whatever else the machine does (the wall-time ratios of the other
-    modes carry +-8 % per repeat here); it does not see memory stalls, which a
-    closure evaluated cell by cell does not change much."""
+    modes carry +-8 % per repeat here); it does not see memory stalls (not measured)."""
     import shutil
     if shutil.which("valgrind") is None:
         print("bench_kt.py: --instructions needs valgrind (apt-get install valgrind)",
@@ -276,35 +286,24 @@ def instructions_benchmark(args: argparse.Namespace) -> int:
         counts: dict[tuple[str, int], int] = {}
         iters: dict[tuple[str, int], int] = {}
         ras: dict[tuple[str, int], int] = {}
-        errors: list[BaseException] = []
-
-        def one(m: str, n: int) -> None:
-            try:
-                name = f"{m}_{n}"
-                log = run_case(base, work, args.family, name, m, n, prefix=CALLGRIND)
-                steps = len(re.findall(r"^ExecutionTime = ", log, flags=re.M))
-                if steps != n:
-                    raise RuntimeError(f"{name}: {steps} steps in the log, expected {n}")
-                out = work / name / "callgrind.out"
-                counts[(m, n)] = callgrind_total(out)
-                iters[(m, n)] = solver_iterations(log)
-                ras[(m, n)] = correct_instructions(out)
-                print(f"  {m:14s} {n:4d} steps: {counts[(m, n)]:.6e} instructions, "
-                      f"{iters[(m, n)]} solver iterations", flush=True)
-            except BaseException as exc:  # reported below
-                errors.append(exc)
-
-        jobs = [(m, n) for m in models for n in (max(args.skip, 1), args.skip + args.steps)]
-        for i in range(0, len(jobs), 2):          # two at a time, one per core
-            threads = [threading.Thread(target=one, args=job) for job in jobs[i:i + 2]]
-            for t in threads:
-                t.start()
-            for t in threads:
-                t.join()
-            if errors:
-                raise errors[0]
         n0 = max(args.skip, 1)
         n1 = args.skip + args.steps
+
+        def one(m: str, n: int) -> None:
+            name = f"{m}_{n}"
+            log = run_case(base, work, args.family, name, m, n, prefix=CALLGRIND)
+            steps = len(re.findall(r"^ExecutionTime = ", log, flags=re.M))
+            if steps != n:
+                raise RuntimeError(f"{name}: {steps} steps in the log, expected {n}")
+            out = work / name / "callgrind.out"
+            counts[(m, n)] = callgrind_total(out)
+            iters[(m, n)] = solver_iterations(log)
+            ras[(m, n)] = correct_instructions(out)
+            print(f"  {m:14s} {n:4d} steps: {counts[(m, n)]:.6e} instructions, "
+                  f"{iters[(m, n)]} solver iterations", flush=True)
+
+        for m in models:                          # two at a time, one per core
+            run_jobs(one, [(m, n0), (m, n1)])
         for m in models:
             per_step[m] = (counts[(m, n1)] - counts[(m, n0)]) / (n1 - n0)
     print()
