@@ -338,3 +338,27 @@ def test_serial_and_parallel_agree(name, tmp_path):
     _, v1 = cases.load_series(runs[1], "solidsVolume")
     _, v2 = cases.load_series(runs[2], "solidsVolume")
     assert np.max(np.abs(v1 - v2)) / v1[0] < 1e-8
+
+
+def test_resume_drops_a_partly_written_latest_time(tmp_path):
+    """A run stopped while writing leaves a time folder with fewer files than the one
+    before; `--resume` removes it (the solver cannot restart from it) and keeps complete
+    ones. Negative control: a complete latest time is kept."""
+    from mkt.cases.run import drop_incomplete_latest
+
+    def write(t: str, names: list[str], base=tmp_path) -> None:
+        (base / t).mkdir(parents=True)
+        for n in names:
+            (base / t / n).write_text("x")
+
+    fields = ["U.a", "alpha.a", "p"]
+    write("0", ["U.a"])
+    write("0.1", fields)
+    write("0.2", fields)
+    assert drop_incomplete_latest(tmp_path) == []
+    write("0.3", fields[:1])
+    write("processor0/0.2", fields)
+    write("processor0/0.3", fields[:2])
+    assert drop_incomplete_latest(tmp_path) == [tmp_path / "0.3", tmp_path / "processor0" / "0.3"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["0", "0.1", "0.2", "processor0"]
+    assert (tmp_path / "processor0" / "0.2").is_dir()

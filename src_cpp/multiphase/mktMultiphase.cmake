@@ -81,6 +81,7 @@ set(MKT_MP_STOCK_SOURCES
 )
 set(MKT_MP_SOURCES
   ${MKT_MP_DIR}/mktContinuousPhase.C
+  ${MKT_MP_DIR}/dragModels/SyamlalSolidSolid/SyamlalSolidSolid.C
 )
 
 # the project's shared sources (MKT_SOURCES, built with

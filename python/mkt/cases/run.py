@@ -107,6 +107,9 @@ def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: i
     if resume:
         if not control.exists():
             raise ValueError(f"--resume: run folder {str(run)!r} has no case to resume")
+        for dropped in drop_incomplete_latest(run):
+            print(f"--resume: dropped {dropped}, an interrupted write (fewer files than "
+                  "the time before it)")
         if foam.latest_time(run) <= 0:
             resume = False
     if not resume:
@@ -129,6 +132,25 @@ def run_case(name: str, run_dir: str | os.PathLike[str] | None = None, *, np_: i
                            env=env, desc=f"{name} (np {np_})", progress=progress,
                            timeout=timeout, bar_position=bar_position)
     return run
+
+
+def drop_incomplete_latest(run: Path) -> list[Path]:
+    """Remove the latest time folder of ``run`` (and of each processor folder) if it holds
+    fewer files than the written time before it: a run stopped while writing leaves a
+    partial time folder, from which the solver cannot restart. Returns what was removed.
+    The time 0 is never compared (it holds the initial fields only) nor removed."""
+    dropped = []
+    for base in [run, *sorted(run.glob("processor*"))]:
+        if not base.is_dir():
+            continue
+        times = [p for p in foam.time_dirs(base) if float(p.name) > 0]
+        if len(times) < 2:
+            continue
+        last, before = times[-1], times[-2]
+        if len(list(last.rglob("*"))) < len(list(before.rglob("*"))):
+            shutil.rmtree(last)
+            dropped.append(last)
+    return dropped
 
 
 def _fork_run(source: Path, t: float, run: Path) -> None:
