@@ -4,13 +4,14 @@ side) agree over the first 50 steps (0.01 s) from the packed, well-mixed start.
 Decomposition changes the order of sums and the partitioned linear solvers, so the two
 runs differ at the level of the solver tolerances, amplified by the start-up pressure
 wave; the bubbling bed is chaotic, so the difference grows and later times agree only in
-their statistics. Measured (2026-12-15, the tutorial as committed, ``nAlphaSubCycles 1``;
-small / large) after 10, 50 and 100 steps: max |Δα| 1.1e-5 / 8.1e-6, 2.8e-3 / 2.8e-3,
-2.9e-3 / 2.1e-3 (at α ≈ 0.275, inside the bed); mean |Δα| 2.5e-7, 1.9e-4, 1.4e-4;
-inlet–outlet pressure drop series, max difference relative to its mean, 5e-7, 4.2e-4,
-1.0e-3; max |ΔΘ| / max Θ 1.5 %, 2.1 % / 5.1 %, 18 % / 7.1 %; solids volume 0, 7e-9,
-2e-8 relative. The reference is the growth of the two-phase beds' serial/parallel
-difference (same runs, ``tests/test_cases.py::test_serial_and_parallel_agree``):
+their statistics. Measured (2026-12-21, the tutorial as committed: ``nAlphaSubCycles 1``,
+the solid–solid drag SyamlalSolidSolid; small / large) after 10, 50 and 100 steps: max
+|Δα| 1.1e-5 / 8.1e-6, 1.4e-3 / 1.7e-3, 1.5e-3 / 1.2e-3 (inside the bed); mean |Δα|
+2.5e-7 / 2.4e-7, 9.2e-5 / 9.4e-5, 7.6e-5 / 9.0e-5; inlet–outlet pressure drop series, max
+difference relative to its mean, 5e-7, 5.7e-4, 1.3e-3; max |ΔΘ| / max Θ 1.4 % / 1.4 %,
+2.9 % / 5.1 %, 6.3 % / 15 %; solids volume ≤ 4.4e-8 relative (before the solid–solid
+drag, 2026-12-15: max |Δα| after 50 steps 2.8e-3, mean 1.9e-4). The reference is the
+growth of the two-phase beds' serial/parallel difference (same runs, ``tests/test_cases.py::test_serial_and_parallel_agree``):
 reactingFluidisedBed after 10, 50, 100 steps max |Δα| 4.6e-5, 2.7e-3, 5.2e-3, mean
 |Δα| 7.9e-7, 2.3e-4, 4.8e-4, Δp 4e-7, 3.4e-3, 6.1e-3, max |ΔΘ| / max Θ 16 %, 13 %, 6 %.
 The binary bed's difference grows no faster than the reacting two-phase bed's, so the

@@ -85,6 +85,7 @@ def _set_velocity(case: Path, phase: str, uy: float) -> None:
     p.write_text(s)
 
 
+@pytest.mark.openfoam
 def test_the_solvers_K_equals_the_numpy_reference(bed, tmp_path):
     """One step of the binary bed, one outer corrector, the sizes started at ±0.1 m/s:
     the solver evaluates the pair's K (Kd.smallAndLarge, written by writeObjects) from
@@ -123,6 +124,7 @@ def test_the_solvers_K_equals_the_numpy_reference(bed, tmp_path):
     assert np.min(np.abs(k_cs[bed] / k_foam[bed] - 1)) > 0.01
 
 
+@pytest.mark.openfoam
 @pytest.mark.parametrize("what, old, new, expect", [
     ("e", DRAG_E, "e               1.2;", "e = 1.2 must be in (0, 1]"),
     ("e", DRAG_E, "", "is required"),
@@ -139,6 +141,7 @@ def test_bad_keyword_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
     assert expect in proc.stdout, proc.stdout[-3000:]
 
 
+@pytest.mark.openfoam
 def test_a_pair_with_the_gas_is_refused(bed, tmp_path):
     case = _clone(bed, tmp_path / "gas")
     model = "\n    {\n        type            SyamlalSolidSolid;"
