@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cpp_cases.foamcase import (FAMILIES, PLATFORM_LIB, ROOT, fields_with_nan, read_field,
-                                run, set_control, solver_ok, time_dirs)
+from cpp_cases.foamcase import (FAMILIES, PLATFORM_LIB, ROOT, fields_with_nan, prepare_bed,
+                                read_field, run, set_control, solver_ok, time_dirs)
 
 pytestmark = [pytest.mark.openfoam]
 
@@ -45,21 +45,10 @@ def _needed(lib: Path) -> list[str]:
                                      text=True, check=True).stdout)
 
 
-def _prepare(src: Path, dest: Path) -> Path:
-    """Copy a tutorial, mesh it and set the initial bed (as its Allrun does)."""
-    shutil.copytree(src, dest, ignore=shutil.ignore_patterns("processor*", "log.*", "polyMesh",
-                                                             "postProcessing"))
-    run(dest, ["blockMesh"], "log.blockMesh")
-    for orig in (dest / "0").glob("alpha.*.orig"):
-        shutil.copy(orig, orig.with_suffix(""))
-    run(dest, ["setFields"], "log.setFields")
-    return dest
-
-
 @pytest.fixture(scope="module")
 def bed(tmp_path_factory) -> Path:
     """The two-identical-phase bed, meshed and initialised once for the module."""
-    return _prepare(TUTORIAL, tmp_path_factory.mktemp("mp") / "base")
+    return prepare_bed(TUTORIAL, tmp_path_factory.mktemp("mp") / "base")
 
 
 def _clone(base: Path, dest: Path) -> Path:

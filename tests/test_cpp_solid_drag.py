@@ -9,14 +9,13 @@ keywords stop with a FatalIOError naming them).
 from __future__ import annotations
 
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, read_field, run, set_control, solver_ok,
-                                time_dirs)
+from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, clone, prepare_bed, read_field, run,
+                                set_control, solver_ok, time_dirs)
 from mkt import foam
 from mkt.solid_drag import EPS_MIN, K_12, g0_12
 
@@ -52,23 +51,9 @@ def test_K_12_bad_constants_are_value_errors(kw, value):
         K_12(0.3, 0.3, RHO, RHO, 3e-4, 6e-4, 0.1, 2.0, **args)
 
 
-def _prepare(dest: Path) -> Path:
-    shutil.copytree(TUTORIAL, dest, ignore=shutil.ignore_patterns("log.*", "polyMesh"))
-    run(dest, ["blockMesh"], "log.blockMesh")
-    for orig in (dest / "0").glob("alpha.*.orig"):
-        shutil.copy(orig, orig.with_suffix(""))
-    run(dest, ["setFields"], "log.setFields")
-    return dest
-
-
 @pytest.fixture(scope="module")
 def bed(tmp_path_factory) -> Path:
-    return _prepare(tmp_path_factory.mktemp("ssdrag") / "base")
-
-
-def _clone(base: Path, dest: Path) -> Path:
-    shutil.copytree(base, dest, ignore=shutil.ignore_patterns("log.*"))
-    return dest
+    return prepare_bed(TUTORIAL, tmp_path_factory.mktemp("ssdrag") / "base")
 
 
 def _edit(path: Path, old: str, new: str) -> None:
@@ -93,7 +78,7 @@ def test_the_solvers_K_equals_the_numpy_reference(bed, tmp_path):
     momentum solve (the initial U), so K_12 of those fields must equal it to round-off.
     Negative control: Carnahan–Starling's g0 of the summed phi instead of g0_12 is off
     by > 1 % in the bed (phi > 0.3)."""
-    case = _clone(bed, tmp_path / "K")
+    case = clone(bed, tmp_path / "K")
     _edit(case / "system" / "fvSolution", "nOuterCorrectors 3;", "nOuterCorrectors 1;")
     _set_velocity(case, "small", 0.1)
     _set_velocity(case, "large", -0.1)
@@ -131,7 +116,7 @@ def test_the_solvers_K_equals_the_numpy_reference(bed, tmp_path):
     ("Cf", DRAG_CF, "Cf              -1;", "Cf = -1 must be >= 0"),
 ])
 def test_bad_keyword_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
-    case = _clone(bed, tmp_path / f"{what}{len(new)}")
+    case = clone(bed, tmp_path / f"{what}{len(new)}")
     _edit(case / "constant" / "phaseProperties", old, new)
     set_control(case, end_time=2e-4, libs=LIBS)
     proc = run(case, [SOLVER], "log.solver", check=False)
@@ -143,7 +128,7 @@ def test_bad_keyword_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
 
 @pytest.mark.openfoam
 def test_a_pair_with_the_gas_is_refused(bed, tmp_path):
-    case = _clone(bed, tmp_path / "gas")
+    case = clone(bed, tmp_path / "gas")
     model = "\n    {\n        type            SyamlalSolidSolid;"
     _edit(case / "constant" / "phaseProperties", "    (small and large)" + model,
           "    (small and air)" + model)

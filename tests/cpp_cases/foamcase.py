@@ -82,6 +82,18 @@ def copy_tutorial(family: str, dest: Path) -> Path:
     return dest
 
 
+def prepare_bed(src: Path, dest: Path) -> Path:
+    """Copy a bed tutorial (no logs, mesh or results), mesh it and set the initial bed
+    (alpha.*.orig copied to alpha.*, setFields), as its Allrun does."""
+    shutil.copytree(src, dest, ignore=shutil.ignore_patterns("processor*", "log.*", "polyMesh",
+                                                             "postProcessing"))
+    run(dest, ["blockMesh"], "log.blockMesh")
+    for orig in (dest / "0").glob("alpha.*.orig"):
+        shutil.copy(orig, orig.with_suffix(""))
+    run(dest, ["setFields"], "log.setFields")
+    return dest
+
+
 def clone(base: Path, dest: Path) -> Path:
     """Copy a prepared case (mesh included, no results)."""
     shutil.copytree(base, dest, ignore=shutil.ignore_patterns("processor*", "log.*"))
