@@ -51,7 +51,7 @@ def K_12(alpha1: ArrayLike, alpha2: ArrayLike, rho1: ArrayLike, rho2: ArrayLike,
     the force per volume on phase 1 is K_12 (U2 − U1). ``alpha`` are floored at 0;
     ``rho`` [kg/m³], ``d`` [m], ``mag_Ur`` = |U1 − U2| [m/s], ``g0`` from
     :func:`g0_12`; ``e`` the restitution coefficient between the phases, in (0, 1];
-    ``Cf`` the friction coefficient between them, >= 0 (Syamlal's default 0)."""
+    ``Cf`` the friction coefficient between them, >= 0 (default 0: frictionless contacts)."""
     _check_e_cf(e, Cf)
     a1, a2, r1, r2, d1, d2, u, g = (np.asarray(x, dtype=float) for x in
                                     (alpha1, alpha2, rho1, rho2, d1, d2, mag_Ur, g0))
