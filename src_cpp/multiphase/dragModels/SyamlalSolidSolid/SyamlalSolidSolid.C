@@ -124,18 +124,28 @@ Foam::dragModels::SyamlalSolidSolid::g0() const
     const phaseSystem::phaseModelList& phases = pair_.phase1().fluid().phases();
 
     // phi = sum_k alpha_k and s = sum_k alpha_k/d_k over the granular phases
-    volScalarField phi
+    // unregistered temporaries (a registered "phi" would collide with the
+    // solver's flux of that name)
+    tmp<volScalarField> tphi
     (
-        IOobject("phi", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimless, Zero)
+        volScalarField::New
+        (
+            IOobject::groupName("phiSolids", pair_.name()),
+            mesh,
+            dimensionedScalar(dimless, Zero)
+        )
     );
-    volScalarField s
+    tmp<volScalarField> ts
     (
-        IOobject("alphaByd", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(inv(dimLength), Zero)
+        volScalarField::New
+        (
+            IOobject::groupName("alphaByd", pair_.name()),
+            mesh,
+            dimensionedScalar(inv(dimLength), Zero)
+        )
     );
+    volScalarField& phi = tphi.ref();
+    volScalarField& s = ts.ref();
     for (const word& n : granularPhases_)
     {
         const volScalarField alpha(max(phases[n], scalar(0)));
