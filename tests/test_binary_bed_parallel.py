@@ -5,24 +5,31 @@ Decomposition changes the order of sums and the partitioned linear solvers, so t
 runs differ at the level of the solver tolerances, amplified by the start-up pressure
 wave; the bubbling bed is chaotic, so the difference grows and later times agree only in
 their statistics. Measured (2026-12-21, the tutorial as committed: ``nAlphaSubCycles 1``,
-the solid–solid drag SyamlalSolidSolid; small / large) after 10, 50 and 100 steps: max
-|Δα| 1.1e-5 / 8.1e-6, 1.4e-3 / 1.7e-3, 1.5e-3 / 1.2e-3 (inside the bed); mean |Δα|
-2.5e-7 / 2.4e-7, 9.2e-5 / 9.4e-5, 7.6e-5 / 9.0e-5; inlet–outlet pressure drop series, max
-difference relative to its mean, 5e-7, 5.7e-4, 1.3e-3; max |ΔΘ| / max Θ 1.4 % / 1.4 %,
-2.9 % / 5.1 %, 6.3 % / 15 %; solids volume ≤ 4.4e-8 relative (before the solid–solid
-drag, 2026-12-15: max |Δα| after 50 steps 2.8e-3, mean 1.9e-4). The reference is the
+the solid–solid drag SyamlalSolidSolid, the Johnson–Jackson stress on the summed fraction
+JohnsonJacksonSummed from φ = 0.5; small / large) after 10, 50 and 100 steps: max |Δα|
+7.3e-6 / 2.6e-6, 2.6e-3 / 2.6e-3, 1.5e-3 / 1.4e-3 (inside the bed); mean |Δα| 1.0e-7 /
+8.6e-8, 2.3e-4 / 2.4e-4, 8.5e-5 / 7.7e-5; inlet–outlet pressure drop series, max
+difference relative to its mean, 5e-7, 7e-4, 1.7e-3; max |ΔΘ| / max Θ in the bed
+(φ > 0.1) 3.7e-5 / 1.9e-5, 1.6 % / 1.1 %, 1.0 % / 1.0 %; solids volume ≤ 7.3e-9
+relative. Over every cell the Θ difference is 17 % / 6.5 %, 37 % / 6.5 %, 5 % / 3.3 %:
+its largest values sit in empty cells above the bed (α = 1e-58 … 1e-291), where a phase's
+Θ carries no particles, so Θ is compared in the bed, as `mkt case split-check` does (with
+the stock friction on each phase's own α, i.e. none, it was 2.9 % / 5.1 % after 50 steps
+over every cell; before the solid–solid drag, 2026-12-15: max |Δα| after 50 steps 2.8e-3,
+mean 1.9e-4). The reference is the
 growth of the two-phase beds' serial/parallel difference (same runs, ``tests/test_cases.py::test_serial_and_parallel_agree``):
 reactingFluidisedBed after 10, 50, 100 steps max |Δα| 4.6e-5, 2.7e-3, 5.2e-3, mean
 |Δα| 7.9e-7, 2.3e-4, 4.8e-4, Δp 4e-7, 3.4e-3, 6.1e-3, max |ΔΘ| / max Θ 16 %, 13 %, 6 %.
 The binary bed's difference grows no faster than the reacting two-phase bed's, so the
 bounds are those of the two-phase test (max |Δα| 1e-2, mean |Δα| 5e-4, Δp 1e-2), Θ
-within 25 % of max Θ (the two-phase beds' 11–13 % at 50 steps, twice), and the solids
+in the bed within 25 % of its max (the two-phase beds' 11–13 % over every cell at 50
+steps, twice), and the solids
 volume of each phase within 1e-7 relative: far below the N-phase solver's own drift
 (4.4e-7 over 20 steps), i.e. both runs lose the same volume.
 
 Negative controls: the parallel run really ran on two ranks (``nProcs : 2``) and
 differs from the serial one (the comparison is not of a run with itself); the serial
-state after 10 steps differs from that after 50 by more than the α bound (2.6e-2), so
+state after 10 steps differs from that after 50 by more than the α bound (2.9e-2), so
 the bound separates states of the flow.
 """
 from __future__ import annotations
@@ -60,7 +67,11 @@ def test_binary_bed_serial_and_parallel_agree(tmp_path):
         any_difference = max(any_difference, da.max())
         T1, T2 = _field(s, "0.01", f"Theta.{ph}"), _field(p, "0.01", f"Theta.{ph}")
         assert T1.min() >= 0.0 and T2.min() >= 0.0
-        assert np.abs(T1 - T2).max() < 0.25 * T1.max(), (ph, np.abs(T1 - T2).max(), T1.max())
+        assert np.all(np.isfinite(T1)) and np.all(np.isfinite(T2))
+        bed = sum(_field(s, "0.01", f"alpha.{k}") for k in PHASES) > 0.1
+        assert bed.sum() > 1000
+        dT = np.abs(T1 - T2)[bed].max()
+        assert dT < 0.25 * T1[bed].max(), (ph, dT, T1[bed].max())
         # negative control: another state of the same run is outside the bound
         a_early = _field(s, "0.002", f"alpha.{ph}")
         assert np.abs(a1 - a_early).max() > 1e-2, ph

@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, clone, prepare_bed, read_field, run,
-                                set_control, solver_ok, time_dirs)
+from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, assert_keyword_refused, clone,
+                                prepare_bed, read_field, run, set_control, solver_ok,
+                                time_dirs)
 from mkt import foam
 from mkt.solid_drag import EPS_MIN, K_12, g0_12
 
@@ -120,10 +121,7 @@ def test_bad_keyword_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
     _edit(case / "constant" / "phaseProperties", old, new)
     set_control(case, end_time=2e-4, libs=LIBS)
     proc = run(case, [SOLVER], "log.solver", check=False)
-    assert proc.returncode != 0
-    assert "FOAM FATAL IO ERROR" in proc.stdout, proc.stdout[-3000:]
-    assert f"Invalid keyword '{what}'" in proc.stdout, proc.stdout[-3000:]
-    assert expect in proc.stdout, proc.stdout[-3000:]
+    assert_keyword_refused(proc, what, expect)
 
 
 @pytest.mark.openfoam

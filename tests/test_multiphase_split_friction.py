@@ -9,6 +9,8 @@ one-phase p_f'(φ), at every φ, on both sides of the denominator's floor."""
 
 from __future__ import annotations
 
+import shutil
+
 import numpy as np
 import pytest
 
@@ -64,10 +66,16 @@ def test_the_shipped_split_bed_has_the_reference_friction_on_the_sum(tmp_path):
     want = check_split_friction(TUTORIALS / "reactingFluidisedBed",
                                 TUTORIALS / "multiphaseFluidisedBed")
     assert want["alphaMinFriction"] == pytest.approx(0.25) and want["Fr"] == pytest.approx(0.05 / 16)
-    # negative control: a bed whose phases carry the one-phase values is refused
-    with pytest.raises(ValueError, match="alphaMinFriction"):
-        check_split_friction(TUTORIALS / "reactingFluidisedBed", TUTORIALS / "binaryFluidisedBed",
-                             phases=("small", "large"))
+    # negative control: a split bed whose phases carry the one-phase values is refused
+    bad = tmp_path / "multiphaseFluidisedBed"
+    shutil.copytree(TUTORIALS / "multiphaseFluidisedBed" / "constant", bad / "constant")
+    for ph in ("particles1", "particles2"):
+        f = bad / "constant" / f"turbulenceProperties.{ph}"
+        text = f.read_text()
+        assert text.count("alphaMinFriction        0.25;") == 1
+        f.write_text(text.replace("alphaMinFriction        0.25;", "alphaMinFriction        0.5;"))
+    with pytest.raises(ValueError, match="alphaMinFriction = 0.5, expected 0.25"):
+        check_split_friction(TUTORIALS / "reactingFluidisedBed", bad)
 
 
 # The clipped terms of reactingMultiphaseEulerFoam v1912 and the library, written from

@@ -264,19 +264,55 @@ Foam::tmp<Foam::volVectorField> Foam::mkt::continuousPhase::U() const
 }
 
 
+Foam::wordList Foam::mkt::continuousPhase::granularPhases
+(
+    const phaseSystem& fluid
+)
+{
+    DynamicList<word> names;
+    for (const phaseModel& p : fluid.phases())
+    {
+        if (RASModelName(p.mesh(), p.name()) == "ChialvoSundaresan")
+        {
+            names.append(p.name());
+        }
+    }
+    return wordList(std::move(names));
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::mkt::continuousPhase::solidsFraction
+(
+    const phaseSystem& fluid,
+    const wordList& names,
+    const word& group
+)
+{
+    tmp<volScalarField> tphi
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("phiSolids", group),
+            fluid.mesh(),
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    volScalarField& phi = tphi.ref();
+
+    for (const word& n : names)
+    {
+        phi += max(fluid.phases()[n], scalar(0));
+    }
+
+    return tphi;
+}
+
+
 const Foam::wordList& Foam::mkt::continuousPhase::granularPhases() const
 {
     if (granularPhases_.empty())
     {
-        DynamicList<word> names;
-        for (const phaseModel& p : phase_.fluid().phases())
-        {
-            if (RASModelName(p.mesh(), p.name()) == "ChialvoSundaresan")
-            {
-                names.append(p.name());
-            }
-        }
-        granularPhases_.transfer(names);
+        granularPhases_ = granularPhases(phase_.fluid());
     }
     return granularPhases_;
 }
@@ -285,25 +321,7 @@ const Foam::wordList& Foam::mkt::continuousPhase::granularPhases() const
 Foam::tmp<Foam::volScalarField>
 Foam::mkt::continuousPhase::solidsFraction() const
 {
-    const wordList& names = granularPhases();
-
-    tmp<volScalarField> tphi
-    (
-        volScalarField::New
-        (
-            IOobject::groupName("phiSolids", phase_.name()),
-            phase_.mesh(),
-            dimensionedScalar(dimless, Zero)
-        )
-    );
-    volScalarField& phi = tphi.ref();
-
-    for (const word& n : names)
-    {
-        phi += max(phase_.fluid().phases()[n], scalar(0));
-    }
-
-    return tphi;
+    return solidsFraction(phase_.fluid(), granularPhases(), phase_.name());
 }
 
 

@@ -144,6 +144,19 @@ public:
         //- The summed fraction of the granular phases
         tmp<volScalarField> solidsFraction() const;
 
+        //- The names of the phases of fluid whose RAS model is
+        //  ChialvoSundaresan (the granular phases the closures sum over)
+        static wordList granularPhases(const phaseSystem& fluid);
+
+        //- phi = sum of max(alpha, 0) over the named phases of fluid (an
+        //  unregistered temporary named phiSolids.<group>)
+        static tmp<volScalarField> solidsFraction
+        (
+            const phaseSystem& fluid,
+            const wordList& names,
+            const word& group
+        );
+
         //- The names of the granular phases
         const wordList& granularPhases() const;
 

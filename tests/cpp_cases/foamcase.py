@@ -221,3 +221,13 @@ def decompose(case: Path, method: str = "simple", n: int = 2) -> None:
 def solver_ok(log: str) -> bool:
     """The solver reached its normal end."""
     return bool(re.search(r"^End\s*$", log, flags=re.M)) and "FOAM FATAL" not in log
+
+
+def assert_keyword_refused(proc: subprocess.CompletedProcess, keyword: str,
+                           message: str) -> None:
+    """The run stopped (non-zero exit) with mkt's FatalIOError on ``keyword``, whose
+    text holds ``message``."""
+    assert proc.returncode != 0
+    assert "FOAM FATAL IO ERROR" in proc.stdout, proc.stdout[-3000:]
+    assert f"Invalid keyword '{keyword}'" in proc.stdout, proc.stdout[-3000:]
+    assert message in proc.stdout, proc.stdout[-3000:]

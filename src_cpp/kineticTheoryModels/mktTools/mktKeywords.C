@@ -27,6 +27,7 @@ License
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 // * * * * * * * * * * * * * * * * * range * * * * * * * * * * * * * * * * //
@@ -99,6 +100,15 @@ std::string Foam::mkt::toString(const scalar v)
         {
             break;
         }
+    }
+    // an integer that %g put in exponent form ("9e+01" for 90): as written
+    if
+    (
+        std::strchr(buf, 'e') && std::fabs(v) >= 1 && std::fabs(v) < 1e15
+     && v == std::floor(v)
+    )
+    {
+        std::snprintf(buf, sizeof(buf), "%.0f", v);
     }
     return buf;
 }
