@@ -35,31 +35,6 @@ def _edit(path: Path, old: str, new: str) -> None:
     path.write_text(s.replace(old, new))
 
 
-def _summed(case: Path, phase: str, alpha_max: str, alpha_min: str, fr: str,
-            delta_min: str) -> Path:
-    """turbulenceProperties.<phase>: JohnsonJacksonSummed at the given settings, in place
-    of the tutorial's stock JohnsonJackson entry."""
-    p = case / "constant" / f"turbulenceProperties.{phase}"
-    s = p.read_text()
-    i, j = s.index("        alphaMax  "), s.index("phasePressureCoeffs")
-    body = f"""        alphaMax                {alpha_max};
-        alphaMinFriction        {alpha_min};
-        frictionalStressModel   JohnsonJacksonSummed;
-        JohnsonJacksonSummedCoeffs
-        {{
-            Fr                      {fr};
-            eta                     2;
-            p                       5;
-            phi                     {PHI_F};
-            alphaDeltaMin           {delta_min};
-        }}
-    }}
-
-    """
-    p.write_text(s[:i] + body + s[j:])
-    return p
-
-
 @pytest.fixture(scope="module")
 def split_bed(tmp_path_factory) -> Path:
     return prepare_bed(ROOT / "tutorials" / "multiphaseFluidisedBed",
@@ -90,26 +65,34 @@ FIELDS = ("alpha.particles1", "Theta.particles1", "nut.particles1", "nuFric.part
           "pPrime.particles1", "U.particles1", "p")
 
 
+# multiphaseFluidisedBed's JohnsonJacksonSummed entry -> the stock model on α_k = φ/2
+# (every fraction halved, Fr / 2^(1 - eta + p) = Fr / 16: split_johnson_jackson)
+TO_STOCK = [("frictionalStressModel   JohnsonJacksonSummed;",
+             "frictionalStressModel   JohnsonJackson;"),
+            ("JohnsonJacksonSummedCoeffs", "JohnsonJacksonCoeffs")]
+TO_SPLIT = [("alphaMax                0.62;", "alphaMax                0.31;"),
+            ("alphaMinFriction        0.5;", "alphaMinFriction        0.25;"),
+            ("Fr                      0.05;", "Fr                      0.003125;"),
+            ("alphaDeltaMin           0.05;", "alphaDeltaMin           0.025;")]
+
+
 @pytest.mark.openfoam
 def test_identical_phases_equal_the_split_stock_model(split_bed, tmp_path):
-    """multiphaseFluidisedBed (two identical phases) for 10 steps: JohnsonJacksonSummed
-    with the one-phase settings gives the same bed as the tutorial's stock JohnsonJackson
-    with the split settings (every fraction / 2, Fr / 16), to 1e-6 of each field's
-    maximum (measured 2026-12-21: α 1e-11, Θ 8e-12, p 1e-13, pPrime 6e-10, U 5e-10, nut
-    9e-8, round-off amplified where φ is just above the onset). Negative control: the
-    stock model with the one-phase settings, which sees α_k < onset, has no frictional
+    """multiphaseFluidisedBed (two identical phases) for 10 steps: its JohnsonJacksonSummed
+    with the one-phase settings on φ gives the same bed as the stock JohnsonJackson with
+    the split settings (every fraction / 2, Fr / 16), to 1e-6 of each field's maximum
+    (measured 2026-12-21: α 1e-11, Θ 8e-12, p 1e-13, pPrime 6e-10, U 5e-10, nut 9e-8,
+    round-off amplified where φ is just above the onset). Negative control: the stock
+    model with the one-phase settings, which sees α_k < onset, has no frictional
     viscosity at all."""
-    stock = clone(split_bed, tmp_path / "stock")
     summed = clone(split_bed, tmp_path / "summed")
+    stock = clone(split_bed, tmp_path / "stock")
     wrong = clone(split_bed, tmp_path / "wrong")
-    o = ONE_PHASE
     for ph in ("particles1", "particles2"):
-        _summed(summed, ph, o["alpha_max"], o["alpha_min_friction"], o["Fr"],
-                o["alpha_delta_min"])
-        p = wrong / "constant" / f"turbulenceProperties.{ph}"
-        for a, b in (("0.31;", "0.62;"), ("0.25;", "0.5;"), ("0.003125;", "0.05;"),
-                     ("0.025;", "0.05;")):
-            _edit(p, a, b)
+        for old, new in TO_STOCK + TO_SPLIT:
+            _edit(stock / "constant" / f"turbulenceProperties.{ph}", old, new)
+        for old, new in TO_STOCK:
+            _edit(wrong / "constant" / f"turbulenceProperties.{ph}", old, new)
     t = _run(stock, 10)
     assert _run(summed, 10) == t and _run(wrong, 10) == t
     assert np.max(read_field(stock, t, "nuFric.particles1")) > 1e-3   # friction acts
@@ -130,8 +113,9 @@ def test_two_sizes_carry_their_share_of_the_summed_stress(binary_bed, tmp_path):
     _edit(case / "system" / "fvSolution", "nOuterCorrectors 3;", "nOuterCorrectors 1;")
     o = ONE_PHASE
     for ph in ("small", "large"):
-        _summed(case, ph, o["alpha_max"], o["alpha_min_friction"], o["Fr"],
-                o["alpha_delta_min"])
+        text = (case / "constant" / f"turbulenceProperties.{ph}").read_text()
+        assert "frictionalStressModel   JohnsonJacksonSummed;" in text
+        assert "alphaMinFriction        0.5;" in text and "alphaMax                0.62;" in text
     t = _run(case, 1)
     a = {ph: read_field(case, t, f"alpha.{ph}") for ph in ("small", "large")}
     phi = np.maximum(a["small"], 0) + np.maximum(a["large"], 0)
@@ -157,9 +141,11 @@ def test_two_sizes_carry_their_share_of_the_summed_stress(binary_bed, tmp_path):
 ])
 def test_bad_keyword_is_a_fatal_io_error(binary_bed, tmp_path, kw, value, expect):
     case = clone(binary_bed, tmp_path / f"{kw}{value}")
-    p = _summed(case, "small", 0.62, 0.5, 0.05, 0.05)
+    p = case / "constant" / "turbulenceProperties.small"
     s = p.read_text()
-    line = next(ln for ln in s.splitlines() if ln.strip().startswith(kw + " "))
+    coeffs = s[s.index("JohnsonJacksonSummedCoeffs"):]
+    line = next(ln for ln in coeffs.splitlines() if ln.strip().startswith(kw + " "))
+    assert s.count(line + "\n") == 1
     p.write_text(s.replace(line + "\n", "" if value is None else f"            {kw} {value};\n"))
     set_control(case, end_time=2e-4, libs=LIBS)
     proc = run(case, [SOLVER], "log.solver", check=False)

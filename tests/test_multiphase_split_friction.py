@@ -10,6 +10,7 @@ one-phase p_f'(φ), at every φ, on both sides of the denominator's floor."""
 from __future__ import annotations
 
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -62,20 +63,43 @@ def test_bad_number_of_phases():
         split_johnson_jackson(0.5, 0.62, 0.05, 2, 5, 0.05, 0)
 
 
-def test_the_shipped_split_bed_has_the_reference_friction_on_the_sum(tmp_path):
-    want = check_split_friction(TUTORIALS / "reactingFluidisedBed",
-                                TUTORIALS / "multiphaseFluidisedBed")
-    assert want["alphaMinFriction"] == pytest.approx(0.25) and want["Fr"] == pytest.approx(0.05 / 16)
-    # negative control: a split bed whose phases carry the one-phase values is refused
-    bad = tmp_path / "multiphaseFluidisedBed"
-    shutil.copytree(TUTORIALS / "multiphaseFluidisedBed" / "constant", bad / "constant")
+def _split_copy(tmp_path: Path, name: str, edits: list[tuple[str, str]]) -> Path:
+    """multiphaseFluidisedBed's constant/ with each phase's friction entry edited."""
+    dst = tmp_path / name
+    shutil.copytree(TUTORIALS / "multiphaseFluidisedBed" / "constant", dst / "constant")
     for ph in ("particles1", "particles2"):
-        f = bad / "constant" / f"turbulenceProperties.{ph}"
+        f = dst / "constant" / f"turbulenceProperties.{ph}"
         text = f.read_text()
-        assert text.count("alphaMinFriction        0.25;") == 1
-        f.write_text(text.replace("alphaMinFriction        0.25;", "alphaMinFriction        0.5;"))
+        for old, new in edits:
+            assert text.count(old) == 1, old
+            text = text.replace(old, new)
+        f.write_text(text)
+    return dst
+
+
+STOCK_SPLIT = [("JohnsonJacksonSummed;", "JohnsonJackson;"),
+               ("JohnsonJacksonSummedCoeffs", "JohnsonJacksonCoeffs"),
+               ("alphaMax                0.62;", "alphaMax                0.31;"),
+               ("alphaMinFriction        0.5;", "alphaMinFriction        0.25;"),
+               ("Fr                      0.05;", "Fr                      0.003125;"),
+               ("alphaDeltaMin           0.05;", "alphaDeltaMin           0.025;")]
+
+
+def test_the_shipped_split_bed_has_the_reference_friction_on_the_sum(tmp_path):
+    """The tutorial: JohnsonJacksonSummed with the one-phase bed's own settings (on φ).
+    The stock model with the split settings is the same stress and is accepted too.
+    Negative controls: the summed model with the halved settings, and the stock model
+    with the one-phase settings (on α_k, i.e. no friction), are refused."""
+    ref = TUTORIALS / "reactingFluidisedBed"
+    want = check_split_friction(ref, TUTORIALS / "multiphaseFluidisedBed")
+    assert want["alphaMinFriction"] == 0.5 and want["Fr"] == 0.05
+    with pytest.raises(ValueError, match="JohnsonJacksonSummed alphaMinFriction = 0.25, expected 0.5"):
+        check_split_friction(ref, _split_copy(tmp_path, "halved", STOCK_SPLIT[2:]))
+    stock = check_split_friction(ref, _split_copy(tmp_path, "stock", STOCK_SPLIT))
+    assert stock["alphaMinFriction"] == pytest.approx(0.25)
+    assert stock["Fr"] == pytest.approx(0.05 / 16)
     with pytest.raises(ValueError, match="alphaMinFriction = 0.5, expected 0.25"):
-        check_split_friction(TUTORIALS / "reactingFluidisedBed", bad)
+        check_split_friction(ref, _split_copy(tmp_path, "one", STOCK_SPLIT[:2]))
 
 
 # The clipped terms of reactingMultiphaseEulerFoam v1912 and the library, written from

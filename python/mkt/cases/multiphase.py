@@ -127,39 +127,62 @@ def split_johnson_jackson(alpha_min_friction: float, alpha_max: float, Fr: float
             "Fr": Fr * float(n) ** -(1.0 - eta + p), "alphaDeltaMin": alpha_delta_min / n}
 
 
-def _jj_settings(turbulence_properties: Path) -> dict[str, float]:
+#: the frictional models whose settings ``check_split_friction`` reads: the stock model
+#: on the phase's own α, and the N-phase library's on the summed fraction φ
+JJ_MODELS = ("JohnsonJackson", "JohnsonJacksonSummed")
+
+
+def _jj_settings(turbulence_properties: Path) -> dict[str, Any]:
     from foamlib import FoamFile
 
     f = FoamFile(turbulence_properties)
     c = f[_JJ]
-    if c.get("frictionalStressModel") != "JohnsonJackson":
-        raise ValueError(f"{turbulence_properties}: frictionalStressModel "
-                         f"{c.get('frictionalStressModel')!r}, expected JohnsonJackson")
-    jj = c["JohnsonJacksonCoeffs"]
-    return {"alphaMinFriction": float(c["alphaMinFriction"]), "alphaMax": float(c["alphaMax"]),
+    model = c.get("frictionalStressModel")
+    if model not in JJ_MODELS:
+        raise ValueError(f"{turbulence_properties}: frictionalStressModel {model!r}, "
+                         f"expected one of {list(JJ_MODELS)}")
+    jj = c[f"{model}Coeffs"]
+    return {"model": model,
+            "alphaMinFriction": float(c["alphaMinFriction"]), "alphaMax": float(c["alphaMax"]),
             "Fr": float(jj["Fr"]), "eta": float(jj["eta"]), "p": float(jj["p"]),
             "phi": float(jj["phi"]), "alphaDeltaMin": float(jj["alphaDeltaMin"])}
 
 
 def check_split_friction(reference: Path, split: Path, phases: tuple[str, ...] = SPLIT_PHASES,
                          one_phase: str = "particles", rtol: float = 1e-12) -> dict[str, float]:
-    """The split bed's per-phase Johnson–Jackson settings are those of the one-phase
-    ``reference`` bed put on the summed fraction (:func:`split_johnson_jackson`);
-    ValueError naming the phase and the keyword otherwise. Returns the expected
-    per-phase settings."""
+    """The split bed carries the one-phase ``reference`` bed's Johnson–Jackson stress
+    (the stock model) on the summed fraction: each phase either ``JohnsonJacksonSummed``
+    with the reference's own settings (thresholds of φ), or the stock ``JohnsonJackson``
+    with the settings of :func:`split_johnson_jackson` (thresholds of α_k = φ/n; the same
+    stress, tested in tests/test_cpp_summed_friction.py). ValueError naming the phase and
+    the keyword otherwise. Returns the expected settings of the split bed's model."""
     ref = _jj_settings(Path(reference) / "constant" / f"turbulenceProperties.{one_phase}")
-    want = split_johnson_jackson(ref["alphaMinFriction"], ref["alphaMax"], ref["Fr"],
-                                 ref["eta"], ref["p"], ref["alphaDeltaMin"], len(phases))
-    for key in ("eta", "p", "phi"):
-        want[key] = ref[key]
+    if ref["model"] != "JohnsonJackson":
+        raise ValueError(f"{reference}: frictionalStressModel {ref['model']!r}, the one-phase "
+                         "reference has the stock JohnsonJackson")
+    out: dict[str, float] = {}
     for k in phases:
         got = _jj_settings(Path(split) / "constant" / f"turbulenceProperties.{k}")
+        if got["model"] == "JohnsonJacksonSummed":
+            want = {key: ref[key] for key in ("alphaMinFriction", "alphaMax", "Fr",
+                                              "alphaDeltaMin")}
+        else:
+            want = split_johnson_jackson(ref["alphaMinFriction"], ref["alphaMax"], ref["Fr"],
+                                         ref["eta"], ref["p"], ref["alphaDeltaMin"],
+                                         len(phases))
+        for key in ("eta", "p", "phi"):
+            want[key] = ref[key]
         for key, value in want.items():
             if abs(got[key] - value) > rtol * abs(value):
-                raise ValueError(f"{split}: turbulenceProperties.{k} {key} = {got[key]:g}, "
-                                 f"expected {value:g} (the reference's Johnson-Jackson stress "
-                                 f"on the summed fraction of {len(phases)} identical phases)")
-    return want
+                raise ValueError(f"{split}: turbulenceProperties.{k} {got['model']} {key} = "
+                                 f"{got[key]:g}, expected {value:g} (the reference's "
+                                 "Johnson-Jackson stress on the summed fraction of "
+                                 f"{len(phases)} identical phases)")
+        if out and want != out:
+            raise ValueError(f"{split}: the phases {list(phases)} carry different frictional "
+                             "models")
+        out = want
+    return out
 
 
 RAS_RESIDUAL_ALPHA = 1e-4
