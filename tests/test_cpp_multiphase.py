@@ -123,7 +123,7 @@ def test_phase_pressure_derivative_uses_the_share_weighted_theta(bed, tmp_path):
         _set_internal(case / "0" / f"Theta.{ph}", th)
         _coeffs_edit(case, ph, "shearCorrection         shearRatio;",
                      "shearCorrection         none;")
-        _coeffs_edit(case, ph, "frictionalStressModel   JohnsonJackson;",
+        _coeffs_edit(case, ph, "frictionalStressModel   JohnsonJacksonSummed;",
                      "frictionalStressModel   none;")
     set_control(case, end_time=DELTA_T, libs=[str(_lib())])
     proc = run(case, [SOLVER], "log.solver")
