@@ -147,10 +147,8 @@ frictionalPressure
     const volScalarField phi(solidsFraction(phase));
 
     // the share w = alpha/phi, in [0, 1] (alpha <= phi; 0 where phi = 0)
-    const volScalarField w
-    (
-        max(phase, scalar(0))/max(phi, dimensionedScalar("vSmall", dimless, VSMALL))
-    );
+    const dimensionedScalar phiSmall("phiSmall", dimless, VSMALL);
+    const volScalarField w(max(phase, scalar(0))/max(phi, phiSmall));
 
     return
         w*Fr_*pow(max(phi - alphaMinFriction, scalar(0)), eta_)
