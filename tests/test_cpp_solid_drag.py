@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, assert_keyword_refused, clone,
-                                prepare_bed, read_field, run, set_control, solver_ok,
-                                time_dirs)
+                                edit_once, prepare_bed, read_field, run, set_control,
+                                solver_ok, time_dirs)
 from mkt import foam
 from mkt.solid_drag import EPS_MIN, K_12, g0_12
 
@@ -57,12 +57,6 @@ def bed(tmp_path_factory) -> Path:
     return prepare_bed(TUTORIAL, tmp_path_factory.mktemp("ssdrag") / "base")
 
 
-def _edit(path: Path, old: str, new: str) -> None:
-    s = path.read_text()
-    assert s.count(old) == 1, (path, old)
-    path.write_text(s.replace(old, new))
-
-
 def _set_velocity(case: Path, phase: str, uy: float) -> None:
     p = case / "0" / f"U.{phase}"
     s, n = re.subn(r"^internalField\s+uniform\s+\([^)]*\);",
@@ -80,11 +74,11 @@ def test_the_solvers_K_equals_the_numpy_reference(bed, tmp_path):
     Negative control: Carnahan–Starling's g0 of the summed phi instead of g0_12 is off
     by > 1 % in the bed (phi > 0.3)."""
     case = clone(bed, tmp_path / "K")
-    _edit(case / "system" / "fvSolution", "nOuterCorrectors 3;", "nOuterCorrectors 1;")
+    edit_once(case / "system" / "fvSolution", "nOuterCorrectors 3;", "nOuterCorrectors 1;")
     _set_velocity(case, "small", 0.1)
     _set_velocity(case, "large", -0.1)
     ctrl = case / "system" / "controlDict"
-    _edit(ctrl, "functions\n{", "functions\n{\n    writeKd\n    {\n        type writeObjects;\n"
+    edit_once(ctrl, "functions\n{", "functions\n{\n    writeKd\n    {\n        type writeObjects;\n"
           "        libs (utilityFunctionObjects);\n        objects (Kd." + PAIR + ");\n"
           "        writeOption anyWrite;\n        writeControl writeTime;\n    }\n")
     set_control(case, end_time=2e-4, libs=LIBS)
@@ -118,7 +112,7 @@ def test_the_solvers_K_equals_the_numpy_reference(bed, tmp_path):
 ])
 def test_bad_keyword_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
     case = clone(bed, tmp_path / f"{what}{len(new)}")
-    _edit(case / "constant" / "phaseProperties", old, new)
+    edit_once(case / "constant" / "phaseProperties", old, new)
     set_control(case, end_time=2e-4, libs=LIBS)
     proc = run(case, [SOLVER], "log.solver", check=False)
     assert_keyword_refused(proc, what, expect)
@@ -128,7 +122,7 @@ def test_bad_keyword_is_a_fatal_io_error(bed, tmp_path, what, old, new, expect):
 def test_a_pair_with_the_gas_is_refused(bed, tmp_path):
     case = clone(bed, tmp_path / "gas")
     model = "\n    {\n        type            SyamlalSolidSolid;"
-    _edit(case / "constant" / "phaseProperties", "    (small and large)" + model,
+    edit_once(case / "constant" / "phaseProperties", "    (small and large)" + model,
           "    (small and air)" + model)
     set_control(case, end_time=2e-4, libs=LIBS)
     proc = run(case, [SOLVER], "log.solver", check=False)

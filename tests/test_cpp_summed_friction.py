@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, assert_keyword_refused, clone,
-                                prepare_bed, read_field, run, set_control, solver_ok,
-                                time_dirs)
+                                edit_once, prepare_bed, read_field, run, set_control,
+                                solver_ok, time_dirs)
 from mkt import summed_friction as sf
 
 SOLVER = "reactingMultiphaseEulerFoam"
@@ -27,12 +27,6 @@ RHO = 2500.0
 ONE_PHASE = {"alpha_min_friction": 0.5, "alpha_max": 0.62, "Fr": 0.05, "eta": 2.0, "p": 5.0,
              "alpha_delta_min": 0.05}
 PHI_F = 28.5
-
-
-def _edit(path: Path, old: str, new: str) -> None:
-    s = path.read_text()
-    assert s.count(old) == 1, (path, old)
-    path.write_text(s.replace(old, new))
 
 
 @pytest.fixture(scope="module")
@@ -90,9 +84,9 @@ def test_identical_phases_equal_the_split_stock_model(split_bed, tmp_path):
     wrong = clone(split_bed, tmp_path / "wrong")
     for ph in ("particles1", "particles2"):
         for old, new in TO_STOCK + TO_SPLIT:
-            _edit(stock / "constant" / f"turbulenceProperties.{ph}", old, new)
+            edit_once(stock / "constant" / f"turbulenceProperties.{ph}", old, new)
         for old, new in TO_STOCK:
-            _edit(wrong / "constant" / f"turbulenceProperties.{ph}", old, new)
+            edit_once(wrong / "constant" / f"turbulenceProperties.{ph}", old, new)
     t = _run(stock, 10)
     assert _run(summed, 10) == t and _run(wrong, 10) == t
     assert np.max(read_field(stock, t, "nuFric.particles1")) > 1e-3   # friction acts
@@ -110,7 +104,7 @@ def test_two_sizes_carry_their_share_of_the_summed_stress(binary_bed, tmp_path):
     without the share (w = 1) it is off by > 10 % in the bed; the stock model on the
     phase's own α (< 0.3 < onset) has no friction at all."""
     case = clone(binary_bed, tmp_path / "one")
-    _edit(case / "system" / "fvSolution", "nOuterCorrectors 3;", "nOuterCorrectors 1;")
+    edit_once(case / "system" / "fvSolution", "nOuterCorrectors 3;", "nOuterCorrectors 1;")
     o = ONE_PHASE
     for ph in ("small", "large"):
         text = (case / "constant" / f"turbulenceProperties.{ph}").read_text()

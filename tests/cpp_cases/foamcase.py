@@ -231,3 +231,10 @@ def assert_keyword_refused(proc: subprocess.CompletedProcess, keyword: str,
     assert "FOAM FATAL IO ERROR" in proc.stdout, proc.stdout[-3000:]
     assert f"Invalid keyword '{keyword}'" in proc.stdout, proc.stdout[-3000:]
     assert message in proc.stdout, proc.stdout[-3000:]
+
+
+def edit_once(path: Path, old: str, new: str) -> None:
+    """Replace the one occurrence of ``old`` in a case file (fails if not exactly one)."""
+    s = path.read_text()
+    assert s.count(old) == 1, (path, old)
+    path.write_text(s.replace(old, new))

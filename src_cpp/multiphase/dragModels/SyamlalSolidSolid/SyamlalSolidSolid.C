@@ -123,16 +123,16 @@ Foam::dragModels::SyamlalSolidSolid::g0() const
     const fvMesh& mesh = pair_.phase1().mesh();
     const phaseSystem::phaseModelList& phases = pair_.phase1().fluid().phases();
 
-    // phi = sum_k alpha_k and s = sum_k alpha_k/d_k over the granular phases
-    // unregistered temporaries (a registered "phi" would collide with the
-    // solver's flux of that name)
-    tmp<volScalarField> tphi
+    // phi = sum_k alpha_k (mkt::continuousPhase's) and s = sum_k alpha_k/d_k
+    // over the granular phases, as unregistered temporaries (a registered
+    // "phi" would collide with the solver's flux of that name)
+    const tmp<volScalarField> tphi
     (
-        volScalarField::New
+        mkt::continuousPhase::solidsFraction
         (
-            IOobject::groupName("phiSolids", pair_.name()),
-            mesh,
-            dimensionedScalar(dimless, Zero)
+            pair_.phase1().fluid(),
+            granularPhases_,
+            pair_.name()
         )
     );
     tmp<volScalarField> ts
@@ -144,13 +144,10 @@ Foam::dragModels::SyamlalSolidSolid::g0() const
             dimensionedScalar(inv(dimLength), Zero)
         )
     );
-    volScalarField& phi = tphi.ref();
     volScalarField& s = ts.ref();
     for (const word& n : granularPhases_)
     {
-        const volScalarField alpha(max(phases[n], scalar(0)));
-        phi += alpha;
-        s += alpha/phases[n].d();
+        s += max(phases[n], scalar(0))/phases[n].d();
     }
 
     const tmp<volScalarField> td1(pair_.phase1().d());
@@ -165,7 +162,7 @@ Foam::dragModels::SyamlalSolidSolid::g0() const
             const scalar eps = max(1 - p, epsMin);
             return 1/eps + 3*d1*d2/((d1 + d2)*sqr(eps))*sk;
         },
-        phi,
+        tphi(),
         s,
         td1(),
         td2()
