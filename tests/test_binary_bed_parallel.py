@@ -4,14 +4,15 @@ side) agree over the first 50 steps (0.01 s) from the packed, well-mixed start.
 Decomposition changes the order of sums and the partitioned linear solvers, so the two
 runs differ at the level of the solver tolerances, amplified by the start-up pressure
 wave; the bubbling bed is chaotic, so the difference grows and later times agree only in
-their statistics. Measured (2026-12-21, the tutorial as committed: ``nAlphaSubCycles 1``,
+their statistics. Measured (2026-12-23, the tutorial as committed: ``nAlphaSubCycles 1``,
 the solid–solid drag SyamlalSolidSolid, the Johnson–Jackson stress on the summed fraction
-JohnsonJacksonSummed from φ = 0.5; small / large) after 10, 50 and 100 steps: max |Δα|
-7.3e-6 / 2.6e-6, 2.6e-3 / 2.6e-3, 1.5e-3 / 1.4e-3 (inside the bed); mean |Δα| 1.0e-7 /
-8.6e-8, 2.3e-4 / 2.4e-4, 8.5e-5 / 7.7e-5; inlet–outlet pressure drop series, max
-difference relative to its mean, 5e-7, 7e-4, 1.7e-3; max |ΔΘ| / max Θ in the bed
-(φ > 0.1) 3.7e-5 / 1.9e-5, 1.6 % / 1.1 %, 1.0 % / 1.0 %; solids volume ≤ 7.3e-9
-relative. Over every cell the Θ difference is 17 % / 6.5 %, 37 % / 6.5 %, 5 % / 3.3 %:
+JohnsonJacksonSummed from φ = 0.5, the gas drag GidaspowErgunWenYuSummed; small / large)
+after 10, 50 and 100 steps: max |Δα| 3.0e-6 / 2.7e-6, 3.1e-3 / 3.0e-3, 2.1e-3 / 2.3e-3
+(inside the bed); mean |Δα| 8.4e-8 / 8.3e-8, 3.3e-4 / 3.2e-4, 1.0e-4 / 1.3e-4;
+inlet–outlet pressure drop series, max difference relative to its mean, 5e-7, 4.9e-4,
+9.6e-4; max |ΔΘ| / max Θ in the bed (φ > 0.1) 1.8e-5 / 3.0e-5, 1.8 % / 1.4 %,
+2.1 % / 2.4 %; solids volume ≤ 1.9e-8
+relative. Over every cell the Θ difference is 17 % / 6.5 %, 37 % / 6.5 %, 5.2 % / 3.3 %:
 its largest values sit in empty cells above the bed (α = 1e-58 … 1e-291), where a phase's
 Θ carries no particles, so Θ is compared in the bed, as `mkt case split-check` does (with
 the stock friction on each phase's own α, i.e. none, it was 2.9 % / 5.1 % after 50 steps
@@ -20,7 +21,8 @@ mean 1.9e-4). The reference is the
 growth of the two-phase beds' serial/parallel difference (same runs, ``tests/test_cases.py::test_serial_and_parallel_agree``):
 reactingFluidisedBed after 10, 50, 100 steps max |Δα| 4.6e-5, 2.7e-3, 5.2e-3, mean
 |Δα| 7.9e-7, 2.3e-4, 4.8e-4, Δp 4e-7, 3.4e-3, 6.1e-3, max |ΔΘ| / max Θ 16 %, 13 %, 6 %.
-The binary bed's difference grows no faster than the reacting two-phase bed's, so the
+The binary bed's difference grows about as fast as the reacting two-phase bed's (50
+steps: max 3.1e-3 against 2.7e-3, mean 3.3e-4 against 2.3e-4), so the
 bounds are those of the two-phase test (max |Δα| 1e-2, mean |Δα| 5e-4, Δp 1e-2), Θ
 in the bed within 25 % of its max (the two-phase beds' 11–13 % over every cell at 50
 steps, twice), and the solids

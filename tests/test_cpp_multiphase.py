@@ -289,19 +289,35 @@ def test_split_phase_invariance_first_steps(tmp_path):
     # difference there is expected (and shows the comparison is not vacuous)
     assert res["vs_reactingTwoPhaseEulerFoam"][0]["dp_rel"] > 1e-4
     # where there are no solids (phi = 0, the freeboard) each of the n phases takes the
-    # share 1/n of the closures at phiMin, so Theta there is the one-phase Theta too:
-    # max |dTheta|/max Theta over every cell 3.4e-5 after 10 steps; with the share 1
-    # of each phase there (before 2026-12-21) 1.7e-2, from the empty cells
-    assert res["vs_one_phase_multiphase"][0]["theta_max_rel"] < 1e-3
-    if not res["passed"]:
-        # known and open (docs/cpp.md): the stated tolerance was measured on the split
-        # bed without enduring-contact friction; with the Johnson-Jackson stress on the
-        # summed fraction (from phi = 0.5, as the one-phase bed) 10 steps gave sum alpha
-        # 3.0e-5, dp 3.6e-6, Theta in the bed 1e-3 with nAlphaSubCycles 2, and 8.4e-6,
-        # 1.2e-6, 1.8e-4 with 1 (within it up to 5 steps); with every absolute fraction
-        # halved (split_thresholds) 3.3e-6, 0, 8.3e-5 (2026-12-21; the cause of the rest
-        # is open)
-        pytest.xfail(f"split invariance outside the stated tolerance: {res['vs_one_phase_multiphase'][0]}")
+    # share 1/n of the closures at phiMin, so Theta there is the one-phase Theta too
+    # (max |dTheta|/max Theta over every cell 1.4e-8 after 10 steps, 2026-12-23)
+    assert res["vs_one_phase_multiphase"][0]["theta_max_rel"] < 1e-6
+    # measured 2026-12-23 (8 written digits): sum alpha 1.0e-8, dp 0, Theta in the bed 5.6e-8
+    assert res["passed"], res["vs_one_phase_multiphase"][0]
+
+
+@pytest.mark.slow
+def test_split_check_fails_with_the_stock_drag(tmp_path, monkeypatch):
+    """Negative control of the check above: multiphaseFluidisedBed with v1912's
+    GidaspowErgunWenYu, whose Wen-Yu part takes the gas fraction as 1 - alpha_k, is not
+    split-invariant (measured 2026-12-23: sum alpha 3.3e-6 after 10 steps, from the
+    bed surface) and the check says so. ~25 s."""
+    import mkt.cases.run as case_run
+    from mkt.cases.multiphase import SPLIT_TOLERANCE, run_split_check
+
+    tut = tmp_path / "tutorials"
+    for name in ("reactingFluidisedBed", "multiphaseFluidisedBed"):
+        shutil.copytree(case_run.TUTORIALS / name, tut / name)
+    pp = tut / "multiphaseFluidisedBed" / "constant" / "phaseProperties"
+    s = pp.read_text()
+    assert s.count("type            GidaspowErgunWenYuSummed;") == 2
+    pp.write_text(s.replace("GidaspowErgunWenYuSummed;", "GidaspowErgunWenYu;"))
+    monkeypatch.setattr(case_run, "TUTORIALS", tut)
+    res = run_split_check(tmp_path / "work", end_time=0.002, write_interval=0.002,
+                          progress=False)
+    assert not res["passed"]
+    assert res["vs_one_phase_multiphase"][0]["alpha_sum_max_abs"] > 10 * SPLIT_TOLERANCE[
+        "alpha_sum_max_abs"]
 
 
 @pytest.mark.slow

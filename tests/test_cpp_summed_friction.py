@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, assert_keyword_refused, clone,
-                                edit_once, prepare_bed, read_field, run, set_control,
-                                solver_ok, time_dirs)
+                                edit_once, max_rel_difference, prepare_bed, read_field,
+                                run, run_steps, set_control)
 from mkt import summed_friction as sf
 
 SOLVER = "reactingMultiphaseEulerFoam"
@@ -39,20 +39,6 @@ def split_bed(tmp_path_factory) -> Path:
 def binary_bed(tmp_path_factory) -> Path:
     return prepare_bed(ROOT / "tutorials" / "binaryFluidisedBed",
                        tmp_path_factory.mktemp("jjsum") / "binary")
-
-
-def _run(case: Path, steps: int) -> str:
-    set_control(case, end_time=2e-4 * steps, libs=LIBS)
-    proc = run(case, [SOLVER], "log.solver")
-    assert solver_ok(proc.stdout)
-    t = time_dirs(case)[-1]
-    assert t != "0"
-    return t
-
-
-def _max_rel(a: Path, b: Path, t: str, name: str) -> float:
-    x, y = read_field(a, t, name), read_field(b, t, name)
-    return float(np.max(np.abs(x - y)) / np.max(np.abs(x)))
 
 
 FIELDS = ("alpha.particles1", "Theta.particles1", "nut.particles1", "nuFric.particles1",
@@ -87,11 +73,11 @@ def test_identical_phases_equal_the_split_stock_model(split_bed, tmp_path):
             edit_once(stock / "constant" / f"turbulenceProperties.{ph}", old, new)
         for old, new in TO_STOCK:
             edit_once(wrong / "constant" / f"turbulenceProperties.{ph}", old, new)
-    t = _run(stock, 10)
-    assert _run(summed, 10) == t and _run(wrong, 10) == t
+    t = run_steps(stock, SOLVER, 10, LIBS)
+    assert run_steps(summed, SOLVER, 10, LIBS) == t and run_steps(wrong, SOLVER, 10, LIBS) == t
     assert np.max(read_field(stock, t, "nuFric.particles1")) > 1e-3   # friction acts
     for f in FIELDS:
-        assert _max_rel(stock, summed, t, f) < 1e-6, f
+        assert max_rel_difference(stock, summed, t, f) < 1e-6, f
     assert np.max(read_field(wrong, t, "nuFric.particles1")) == 0
 
 
@@ -110,7 +96,7 @@ def test_two_sizes_carry_their_share_of_the_summed_stress(binary_bed, tmp_path):
         text = (case / "constant" / f"turbulenceProperties.{ph}").read_text()
         assert "frictionalStressModel   JohnsonJacksonSummed;" in text
         assert "alphaMinFriction        0.5;" in text and "alphaMax                0.62;" in text
-    t = _run(case, 1)
+    t = run_steps(case, SOLVER, 1, LIBS)
     a = {ph: read_field(case, t, f"alpha.{ph}") for ph in ("small", "large")}
     phi = np.maximum(a["small"], 0) + np.maximum(a["large"], 0)
     bed = phi > o["alpha_min_friction"] + 1e-3

@@ -82,6 +82,7 @@ set(MKT_MP_STOCK_SOURCES
 set(MKT_MP_SOURCES
   ${MKT_MP_DIR}/mktContinuousPhase.C
   ${MKT_MP_DIR}/dragModels/SyamlalSolidSolid/SyamlalSolidSolid.C
+  ${MKT_MP_DIR}/dragModels/GidaspowErgunWenYuSummed/GidaspowErgunWenYuSummed.C
   ${MKT_MP_DIR}/frictionalStressModels/JohnsonJacksonSummed/JohnsonJacksonSummedFrictionalStress.C
 )
 

@@ -238,3 +238,21 @@ def edit_once(path: Path, old: str, new: str) -> None:
     s = path.read_text()
     assert s.count(old) == 1, (path, old)
     path.write_text(s.replace(old, new))
+
+
+def run_steps(case: Path, solver: str, steps: int, libs: list[str],
+              delta_t: float = 2e-4) -> str:
+    """Run ``solver`` on a case of fixed step ``delta_t`` for ``steps`` steps with the
+    plug-in ``libs``, written once at the end; return that time's name."""
+    set_control(case, end_time=delta_t * steps, libs=libs)
+    proc = run(case, [solver], "log.solver")
+    assert solver_ok(proc.stdout)
+    t = time_dirs(case)[-1]
+    assert t != "0"
+    return t
+
+
+def max_rel_difference(a: Path, b: Path, t: str, name: str) -> float:
+    """max |field_a − field_b| / max |field_a| at time ``t``."""
+    x, y = read_field(a, t, name), read_field(b, t, name)
+    return float(np.max(np.abs(x - y)) / np.max(np.abs(x)))

@@ -533,22 +533,21 @@ def split_statistics(one: Path, split: Path, t_start: float, t_end: float = np.i
     return out
 
 
-SPLIT_TOLERANCE = {"steps": 10, "alpha_sum_max_abs": 1e-6, "dp_rel": 1e-6,
-                   "theta_max_rel_in_bed": 1e-4, "bed_alpha": 0.1}
+SPLIT_TOLERANCE = {"steps": 10, "alpha_sum_max_abs": 1e-7, "dp_rel": 1e-7,
+                   "theta_max_rel_in_bed": 1e-6, "bed_alpha": 0.1}
 """The split-phase invariance stated for the first ``steps`` time steps against the
-one-phase bed in the same solver: Σα to 1e-6 (absolute, every cell), Δp to 1e-6
-(relative), Θ to 1e-4 (relative to the cell's Θ, in the bed: α > 0.1). Why not
-round-off: the N-phase model is exactly split-invariant (two identical phases carry
-exactly half of every term, and they stay bit-identical to each other), but the
-interfacial models and the solver clip α at residual values (drag K ∝ max(α_d,
-residualAlpha), the drag production J2 ∝ 1/max(α, residualAlpha), the heat transfer's
-residualAlpha, the per-phase MULES bound alphaMax), which is not linear in α in the
-nearly empty cells of the freeboard and the bed surface; the difference grows from
-there. The tolerance was set from the frictionless split bed, which then kept the
-one-phase thresholds on each phase. The shipped split bed now halves them
-(:func:`split_thresholds`), and 10 steps still give Σα 3.3e-6. The rest of the
-difference starts at the bed surface, and it is not the linear solvers' tolerance.
-Its cause is open (docs/cpp.md). The tolerance is kept, not loosened."""
+one-phase bed in the same solver: Σα to 1e-7 (absolute, every cell), Δp to 1e-7
+(relative), Θ to 1e-6 (relative to the cell's Θ, in the bed: α > 0.1). Why: the N-phase
+model is exactly split-invariant (two identical phases carry exactly half of every term
+and stay bit-identical to each other) once every absolute fraction is halved
+(:func:`split_thresholds`) and the gas-solid drag takes the gas fraction as α_c
+(``GidaspowErgunWenYuSummed``; v1912's Wen–Yu part takes 1 − α_d, which gave Σα 3.3e-6
+after 10 steps). What is left is round-off grown by the flow: read at 17 digits,
+Σα 3.3e-14 after one step and 1.3e-9 after 10 (2026-12-23; the one-phase bed started
+one ulp apart: 2.2e-8). The fields are read as written, at 8 significant digits (1e-8
+on α ≤ 1): the bounds are ten of those steps for α and Δp, and ten times the largest
+in-bed Θ difference measured at 8 digits (1e-7). Negative control: the stock drag
+fails them (tests/test_cpp_multiphase.py)."""
 
 
 def run_split_check(work: Path, end_time: float = 0.002, write_interval: float = 0.002,
