@@ -26,6 +26,7 @@ from pathlib import Path
 
 import pytest
 
+from cpp_cases.foamcase import edit_once
 from mkt.cases import TUTORIALS
 from mkt.params import DEFAULT, Parameters
 
@@ -102,28 +103,22 @@ def _copy(tmp_path: Path, name: str) -> Path:
     return dst
 
 
-def _edit(path: Path, old: str, new: str) -> None:
-    text = path.read_text()
-    assert text.count(old) == 1, old
-    path.write_text(text.replace(old, new))
-
-
 def test_negative_controls(tmp_path):
     tp = "constant/turbulenceProperties.particles"
     at_phic = _copy(tmp_path / "a", "fluidisedBed")
-    _edit(at_phic / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.596;")
+    edit_once(at_phic / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.596;")
     assert friction_problems(at_phic) == []    # the onset at phic(0.3) passes
-    _edit(at_phic / tp, "alphaMinFriction        0.596;", "alphaMinFriction        0.595;")
+    edit_once(at_phic / tp, "alphaMinFriction        0.596;", "alphaMinFriction        0.595;")
     problems = friction_problems(at_phic)
     assert len(problems) == 1 and problems[0].startswith("alphaMinFriction = 0.595 below phic(0.3) = 0.596")
 
     too_dense = _copy(tmp_path / "b", "fluidisedBed")
-    _edit(too_dense / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.6;")
-    _edit(too_dense / "constant/phaseProperties", "alphaMax        0.62;", "alphaMax        0.65;")
+    edit_once(too_dense / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.6;")
+    edit_once(too_dense / "constant/phaseProperties", "alphaMax        0.62;", "alphaMax        0.65;")
     assert [p.split(" = ")[0] for p in friction_problems(too_dense)] == [
         "alphaMax of phase particles (phaseProperties)"]
 
     none = _copy(tmp_path / "c", "fluidisedBed")
-    _edit(none / tp, "frictionalStressModel   JohnsonJackson;", "frictionalStressModel   none;")
-    _edit(none / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.3;")
+    edit_once(none / tp, "frictionalStressModel   JohnsonJackson;", "frictionalStressModel   none;")
+    edit_once(none / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.3;")
     assert friction_problems(none) == []       # no frictional model: its onset is unused

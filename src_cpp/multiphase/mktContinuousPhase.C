@@ -370,7 +370,11 @@ Foam::tmp<Foam::volScalarField> Foam::mkt::continuousPhase::mixtureTheta
 
     tmp<volScalarField> tmix
     (
-        volScalarField::New(IOobject::groupName("ThetaMixture", phase_.name()), Theta)
+        volScalarField::New
+        (
+            IOobject::groupName("ThetaMixture", phase_.name()),
+            Theta
+        )
     );
     mkt::forEach
     (
