@@ -74,7 +74,8 @@ def test_identical_phases_equal_the_split_stock_model(split_bed, tmp_path):
         for old, new in TO_STOCK:
             edit_once(wrong / "constant" / f"turbulenceProperties.{ph}", old, new)
     t = run_steps(stock, SOLVER, 10, LIBS)
-    assert run_steps(summed, SOLVER, 10, LIBS) == t and run_steps(wrong, SOLVER, 10, LIBS) == t
+    assert run_steps(summed, SOLVER, 10, LIBS) == t
+    assert run_steps(wrong, SOLVER, 10, LIBS) == t
     assert np.max(read_field(stock, t, "nuFric.particles1")) > 1e-3   # friction acts
     for f in FIELDS:
         assert max_rel_difference(stock, summed, t, f) < 1e-6, f
