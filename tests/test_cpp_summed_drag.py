@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, assert_keyword_refused, clone,
-                                max_rel_difference, prepare_bed, run, run_steps,
+                                edit_once, max_rel_difference, prepare_bed, run, run_steps,
                                 set_control)
 from mkt.cases.multiphase import one_phase_multiphase_case
 
@@ -36,10 +36,7 @@ def one_phase_bed(tmp_path_factory) -> Path:
 
 def _with_drag(bed: Path, dest: Path, drag: str) -> Path:
     case = clone(bed, dest)
-    p = case / "constant" / "phaseProperties"
-    s = p.read_text()
-    assert s.count(STOCK) == 1
-    p.write_text(s.replace(STOCK, f"type            {drag};"))
+    edit_once(case / "constant" / "phaseProperties", STOCK, f"type            {drag};")
     return case
 
 
@@ -55,7 +52,8 @@ def test_one_solid_phase_equals_the_stock_drag(one_phase_bed, tmp_path):
     summed = _with_drag(one_phase_bed, tmp_path / "summed", "GidaspowErgunWenYuSummed")
     ergun = _with_drag(one_phase_bed, tmp_path / "ergun", "Ergun")
     t = run_steps(stock, SOLVER, 10, LIBS)
-    assert run_steps(summed, SOLVER, 10, LIBS) == t and run_steps(ergun, SOLVER, 10, LIBS) == t
+    assert run_steps(summed, SOLVER, 10, LIBS) == t
+    assert run_steps(ergun, SOLVER, 10, LIBS) == t
     for f in FIELDS:
         assert max_rel_difference(stock, summed, t, f) < 1e-7, f
     assert max(max_rel_difference(stock, ergun, t, f) for f in FIELDS) > 1e-4
