@@ -328,11 +328,19 @@ def test_binary_bed_short_run_and_report(tmp_path):
     volume over these 100 steps, reactingTwoPhaseEulerFoam 1.5e-7; the binary bed 1.2e-5;
     all measured with 2 alpha sub-cycles, the tutorials now have 1),
     Θ finite and >= 0, the segregation index finite and small (the bed starts well
-    mixed: S(0) = 0 exactly, both phases filling the same cells). ~1 min."""
+    mixed: S(0) = 0 exactly, both phases filling the same cells). ~1 min.
+
+    The column's momentum budget (mkt.cases.budget, Newton: A Δp + F − A W = dM/dt +
+    the rest) over the report's windows (0.002 s, from 0.01 s): the packed bed settles
+    and is stopped, dM/dt/(A W) up to +0.35, and the rest R stays within 0.05 W
+    (measured 2026-12-23: −0.022 … −0.038, growing with the deceleration: the inlet
+    face, where the solids' flux is fixed at zero, is not in the budget). The negative
+    control: with the acceleration's sign reversed the budget misses by more than
+    0.3 W."""
     from mkt.cases.multiphase import multiphase_report
     from mkt.cases.run import run_case
 
-    run = run_case("binaryFluidisedBed", tmp_path / "run", end_time=0.02, write_interval=0.01,
+    run = run_case("binaryFluidisedBed", tmp_path / "run", end_time=0.02, write_interval=0.002,
                    progress=False)
     s = multiphase_report(run, tmp_path / "report")
     assert s["phases"] == ["small", "large"]
@@ -343,3 +351,9 @@ def test_binary_bed_short_run_and_report(tmp_path):
     assert seg["t"][0] == 0 and seg["S"][0] == 0
     assert all(np.isfinite(seg["S"])) and max(abs(x) for x in seg["S"]) < 0.05
     assert (tmp_path / "report" / "segregation_index.png").is_file()
+    rows = s["momentum_budget"]["windows"]
+    assert len(rows) == 5 and all(r["samples"] == 2 for r in rows)
+    assert max(r["dMdt"] for r in rows) > 0.2
+    assert max(abs(r["R"]) for r in rows) < 0.05
+    assert max(abs(1 - r["dp"] - r["F"] - r["dMdt"]) for r in rows) > 0.3
+    assert (tmp_path / "report" / "momentum_budget.png").is_file()

@@ -8,6 +8,10 @@ One module per job:
   (area, buoyancy, gas head), bed height, pooled time averages and their errors,
   the phase-pressure force (definitions in its docstring);
 * :mod:`mkt.cases.bed_report` — the bed report's figures and ``summary.json``;
+* :mod:`mkt.cases.budget` — a bed column's vertical momentum budget per window: the
+  pressure drop, the solvers' phase-pressure force, the solids' acceleration, the rest;
+* :mod:`mkt.cases.multiphase` — the N-phase beds: split-phase invariance, segregation,
+  per-phase profiles and their report;
 * :mod:`mkt.cases.chute` — the inclinedChute report (profiles, history, τ/p = tan θ);
 * :mod:`mkt.cases.export` — a run's cell fields as XDMF or VTU for ParaView (meshio);
 * :mod:`mkt.cases.cli` — ``mkt case list|run|report|compare|export``.
@@ -25,10 +29,12 @@ from .bed import (G, HEIGHT_THRESHOLD, MIN_SERIES, bed_height, bed_summary,
                   pressure_drop, pressure_drop_series)
 from .cli import add_subparser
 from .bed_report import pooled_figure, report
+from .budget import momentum_budget, phase_pressure_force_series
 from .run import CASES, TUTORIALS, CaseInfo, case_info, run_case
 
 __all__ = ["CASES", "TUTORIALS", "CaseInfo", "case_info", "run_case", "load_series", "G",
            "HEIGHT_THRESHOLD", "MIN_SERIES", "bed_height", "bed_summary", "bed_weight_per_area",
            "dp_over_weight", "gas_head", "phase_pressure_force", "pooled_dp_over_weight",
            "pooled_time_average", "pprime_interpolation", "pressure_drop",
-           "pressure_drop_series", "pooled_figure", "report", "add_subparser"]
+           "pressure_drop_series", "pooled_figure", "report", "add_subparser",
+           "momentum_budget", "phase_pressure_force_series"]

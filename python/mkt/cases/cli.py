@@ -70,6 +70,13 @@ def _cmd_report(args: argparse.Namespace) -> int:
               f"{summary['t_start_average']:g} s) = {summary['dp_over_weight_mean']}; "
               "volume drift " + ", ".join(f"{k} {v:.2e}" for k, v in
                                           summary["volume_drift_rel"].items()))
+        b = summary.get("momentum_budget", {})
+        if "R" in b:
+            print(f"  momentum budget over {len(b['windows'])} windows from "
+                  f"{b['windows'][0]['t_a']:g} s (shares of W, ± block-averaging errors): "
+                  + ", ".join(f"{label} {b[k]['mean']:.4f} ± {b[k]['standard_error']:.4f}"
+                              for k, label in (("dp", "dp"), ("F", "phase-pressure force F"),
+                                               ("dMdt", "dM/dt"), ("R", "rest R"))))
         if "segregation_index" in summary:
             print(f"  segregation index S at the last write: "
                   f"{summary['segregation_index']['S'][-1]:.4f}")

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from .. import foam
+from . import budget
 
 __all__ = ["SPLIT_PHASES", "BINARY_PHASES", "one_phase_multiphase_case", "split_invariance",
            "segregation_index", "phase_profiles", "split_johnson_jackson", "check_split_friction",
@@ -405,6 +406,9 @@ def multiphase_summary(run: Path, t_start: float | None = None) -> dict[str, Any
     if tuple(phases) == BINARY_PHASES:
         ts, s = segregation_index(run)
         summary["segregation_index"] = {"t": ts.tolist(), "S": s.tolist()}
+    if (run / "postProcessing" / budget.FORCE_FUNCTION).is_dir():
+        summary["momentum_budget"] = budget.momentum_budget(
+            run, phases, [_solids_density(run, k) for k in phases], weight, t0)
     return summary
 
 
@@ -431,6 +435,20 @@ def multiphase_report(run: Path, out: Path, t_start: float | None = None) -> dic
     ax.set_ylabel("Δp / W")
     ax.set_title(f"{run.name}: {', '.join(s['phases'])}")
     save_figure(fig, out / "pressure_drop.png")
+    if s.get("momentum_budget", {}).get("windows"):
+        rows = s["momentum_budget"]["windows"]
+        tm = [0.5 * (r["t_a"] + r["t_b"]) for r in rows]
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        for key, label in (("dp", "⟨Δp⟩/W"), ("F", "⟨F⟩/(A W)"), ("dMdt", "dM/dt/(A W)"),
+                           ("R", "rest R")):
+            ax.plot(tm, [r[key] for r in rows], "o-", ms=3, lw=0.8, label=label)
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.axhline(1.0, color="k", lw=0.5)
+        ax.set_xlabel("t [s] (window midpoints)")
+        ax.set_ylabel("share of the weight W")
+        ax.set_title("W = Δp + F/A − dM/dt/A + R, per window")
+        ax.legend(fontsize=7)
+        save_figure(fig, out / "momentum_budget.png")
     if "segregation_index" in s:
         fig, ax = plt.subplots(figsize=(6, 3.5))
         ax.plot(s["segregation_index"]["t"], s["segregation_index"]["S"], "o-", ms=3)

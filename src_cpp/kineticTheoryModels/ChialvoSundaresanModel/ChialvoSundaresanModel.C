@@ -471,6 +471,13 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
         diagIO("nuYield", phase, U.mesh(), writeDiagnostics_),
         U.mesh(),
         dimensionedScalar(dimViscosity, Zero)
+    ),
+
+    phasePressureForce_
+    (
+        diagIO("phasePressureForce", phase, U.mesh(), writeDiagnostics_),
+        U.mesh(),
+        dimensionedVector(dimPressure/dimLength, Zero)
     )
 {
     {
@@ -900,11 +907,33 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         nut_ += nuFric_;
     }
 
-    if (writeDiagnostics_ && mesh_.time().writeTime())
+    if (writeDiagnostics_)
     {
         // pPrime as the solvers' phase-pressure term uses it (kinetic and
-        // frictional parts), for force balances in post-processing
-        pPrime()().write();
+        // frictional parts), and the force that term puts on the phase: the
+        // solvers subtract rAUf interpolate(pPrime) snGrad(alpha) |Sf| from
+        // the phase's predicted flux with faceMomentum (reacting families:
+        // MomentumTransferPhaseSystem::phiFfs; twoPhaseEulerFoam:
+        // pUf/pEqn.H), interpolate(rAU pPrime) snGrad(alpha) |Sf| without
+        // (phiFs, pU/pEqn.H), i.e. the face force -pPrime_f snGrad(alpha)
+        // |Sf| (exactly with faceMomentum), reconstructed to the cells. On a
+        // uniform Cartesian mesh its volume integral is the solvers' total
+        // force, -A sum_faces pPrime_f (alpha_N - alpha_P); in the continuum
+        // it would be -int grad(p) dV, the particle pressure on the
+        // boundary. The difference is the part of the bed's weight that
+        // this term carries (docs/cpp.md "The phase-pressure force").
+        // Computed from the alpha and pPrime of this correct(): one alpha
+        // solve behind the solver's own, which time averages do not see.
+        const tmp<volScalarField> tpPrime(pPrime());
+        phasePressureForce_ = -fvc::reconstruct
+        (
+            fvc::interpolate(tpPrime())*fvc::snGrad(alpha_)*mesh_.magSf()
+        );
+
+        if (mesh_.time().writeTime())
+        {
+            tpPrime().write();
+        }
     }
 
     if (debug)

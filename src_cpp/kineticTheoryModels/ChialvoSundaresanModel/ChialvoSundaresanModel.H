@@ -238,6 +238,11 @@ class ChialvoSundaresanModel
             //- The yield viscosity (divided by rho_s)
             volScalarField nuYield_;
 
+            //- The solvers' phase-pressure force on the phase,
+            //  -reconstruct(interpolate(pPrime) snGrad(alpha) |Sf|) [N/m^3]
+            //  (with writeDiagnostics, every correct(), for momentum budgets)
+            volVectorField phasePressureForce_;
+
 
     // Private Member Functions
 
