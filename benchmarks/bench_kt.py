@@ -8,7 +8,10 @@ and prints the time per step of each and their ratio (ChialvoSundaresan / stock)
 With ``--shear-correction`` the ChialvoSundaresan model runs twice per repeat, with
 ``shearCorrection none`` (Table I) and ``shearCorrection shearRatio`` (beyond the
 paper, docs/model.md), and the ratio shearRatio / none is printed too; the runs of a
-repeat are then interleaved one after the other (order rotated every repeat).
+repeat are then interleaved one after the other (order rotated every repeat). With
+``--diagnostics`` the same for the model with its default coefficients and with
+``writeDiagnostics on`` (the diagnostic fields, and every correct() the pPrime and the
+phase-pressure force of docs/cpp.md "The phase-pressure force"): the ratio on / off.
 
 Time per step = the solver's own CPU time (``ExecutionTime``) between the end of
 the first ``--skip`` steps and the last step, divided by the number of steps in
@@ -29,7 +32,7 @@ or as a changed flow.
 Usage:
     python benchmarks/bench_kt.py [--family twoPhaseEulerFoam] [--steps 300]
                                   [--repeats 3] [--skip 20] [--keep DIR]
-                                  [--sequential] [--shear-correction]
+                                  [--sequential] [--shear-correction | --diagnostics]
     python benchmarks/bench_kt.py --instructions [--steps 60] [--skip 20]
 Needs the installed Debian OpenFOAM v1912 and the plug-in in platform/lib
 (``bash scripts/setup.sh``).
@@ -52,8 +55,10 @@ from cpp_cases.foamcase import (DELTA_T, FAMILIES, clone, copy_tutorial, cs_ras,
                                 write_turbulence)
 
 CS_COEFFS = "        e 0.8;\n        mu 0.3;\n"
-SHEAR = {"ChialvoSundaresan": None, "CS-none": "none", "CS-shearRatio": "shearRatio"}
-"""model name -> shearCorrection written (None: not written, the C++ default)"""
+EXTRA = {"ChialvoSundaresan": "", "CS-none": "        shearCorrection none;\n",
+         "CS-shearRatio": "        shearCorrection shearRatio;\n",
+         "CS-diagnostics": "        writeDiagnostics on;\n"}
+"""model name -> the coefficients written besides e and mu ("": the C++ defaults)"""
 
 
 def time_per_step(log: str, skip: int) -> tuple[float, float, int]:
@@ -106,9 +111,7 @@ def run_case(base: Path, work: Path, family: str, name: str, model: str,
     if model == "stock":
         write_turbulence(case, stock_kt_ras())
     else:
-        sc = SHEAR[model]
-        write_turbulence(case, cs_ras(CS_COEFFS + ("" if sc is None else
-                                                   f"        shearCorrection {sc};\n")))
+        write_turbulence(case, cs_ras(CS_COEFFS + EXTRA[model]))
     cmd = [FAMILIES[family]["solver"]]
     if prefix:
         cmd = [a.replace("{case}", str(case)) for a in prefix] + cmd
@@ -132,6 +135,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="three runs per repeat: stock, ChialvoSundaresan with "
                          "shearCorrection none (Table I) and with shearRatio, one after "
                          "the other (implies --sequential)")
+    ap.add_argument("--diagnostics", action="store_true",
+                    help="two runs per repeat: ChialvoSundaresan with its defaults and "
+                         "with writeDiagnostics on, one after the other (implies "
+                         "--sequential)")
     ap.add_argument("--instructions", action="store_true",
                     help="instructions per step under valgrind's callgrind (stock, "
                          "CS-none, CS-shearRatio), a count the machine's load does not "
@@ -147,8 +154,15 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--repeats must be at least 1")
     if args.instructions:
         return instructions_benchmark(args)
+    if args.shear_correction and args.diagnostics:
+        ap.error("--shear-correction and --diagnostics exclude each other")
     if args.shear_correction:
-        return shear_correction_benchmark(args)
+        return interleaved_benchmark(args, ("stock", "CS-none", "CS-shearRatio"),
+                                     (("CS-shearRatio", "CS-none"), ("CS-none", "stock"),
+                                      ("CS-shearRatio", "stock")))
+    if args.diagnostics:
+        return interleaved_benchmark(args, ("ChialvoSundaresan", "CS-diagnostics"),
+                                     (("CS-diagnostics", "ChialvoSundaresan"),))
 
     with tempfile.TemporaryDirectory(prefix="bench_kt_") as tmp:
         work = args.keep or Path(tmp)
@@ -193,18 +207,19 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def shear_correction_benchmark(args: argparse.Namespace) -> int:
-    """stock, CS-none and CS-shearRatio interleaved: repeat r runs the three one after
-    the other, in an order rotated by r (so that a drift of the machine's load is
-    shared); ratios per repeat, medians printed."""
-    models = ("stock", "CS-none", "CS-shearRatio")
+def interleaved_benchmark(args: argparse.Namespace, models: tuple[str, ...],
+                          pairs: tuple[tuple[str, str], ...]) -> int:
+    """``models`` interleaved: repeat r runs them one after the other, in an order
+    rotated by r (so that a drift of the machine's load is shared); the ratios a/b of
+    ``pairs`` per repeat, medians printed."""
     rows = []
     with tempfile.TemporaryDirectory(prefix="bench_kt_") as tmp:
         work = args.keep or Path(tmp)
         work.mkdir(parents=True, exist_ok=True)
         base = copy_tutorial(args.family, work / "base")
         for r in range(args.repeats):
-            order = models[r % 3:] + models[:r % 3]
+            k = r % len(models)
+            order = models[k:] + models[:k]
             res = {}
             for m in order:
                 log = run_case(base, work, args.family, f"{m}_{r}", m, args.steps)
@@ -220,13 +235,12 @@ def shear_correction_benchmark(args: argparse.Namespace) -> int:
 
     print()
     print(f"family: {args.family}; {args.steps} steps per run ({args.steps * DELTA_T:g} s), "
-          f"first {args.skip} excluded; {args.repeats} repeats of (stock, CS-none, "
-          f"CS-shearRatio) one after the other, order rotated")
+          f"first {args.skip} excluded; {args.repeats} repeats of ({', '.join(models)}) "
+          "one after the other, order rotated")
     for m in models:
         print(f"{m:14s} median {1e3 * statistics.median(p[m][0] for p in rows):8.2f} ms/step "
               f"CPU (fastest {1e3 * min(p[m][0] for p in rows):.2f})")
-    for a, b in (("CS-shearRatio", "CS-none"), ("CS-none", "stock"),
-                 ("CS-shearRatio", "stock")):
+    for a, b in pairs:
         rc, rw = ratios(a, b, 0), ratios(a, b, 1)
         fastest = min(p[a][0] for p in rows) / min(p[b][0] for p in rows)
         print(f"{a}/{b}: per-repeat CPU " + ", ".join(f"{x:.3f}" for x in rc)
@@ -315,8 +329,7 @@ def instructions_benchmark(args: argparse.Namespace) -> int:
         print(f"{m:14s} {per_step[m]:.6e} instructions/step, of which the RAS model's "
               f"correct() {ras_step:.4e} ({100 * ras_step / per_step[m]:.2f} %); "
               f"{it:.2f} solver iterations/step")
-    for a, b in (("CS-shearRatio", "CS-none"), ("CS-none", "stock"),
-                 ("CS-shearRatio", "stock")):
+    for a, b in pairs:
         print(f"{a}/{b}: {per_step[a] / per_step[b]:.4f}")
     return 0
 

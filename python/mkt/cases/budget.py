@@ -34,6 +34,7 @@ compared with 1 − ⟨F⟩/(A W) (whose fluctuations are far smaller than those
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -76,8 +77,6 @@ def solids_momentum(run: Path, time_name: str, phases: list[str], densities: lis
 
 def _uniform_cell_volume(run: Path, n_cells: int) -> tuple[float, float]:
     """(V, A): the cell volume of the uniform block mesh and the inlet area."""
-    import re
-
     from .bed import _geometry
 
     length, area = _geometry(run)

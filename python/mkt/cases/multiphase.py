@@ -438,16 +438,18 @@ def multiphase_report(run: Path, out: Path, t_start: float | None = None) -> dic
     if s.get("momentum_budget", {}).get("windows"):
         rows = s["momentum_budget"]["windows"]
         tm = [0.5 * (r["t_a"] + r["t_b"]) for r in rows]
-        fig, ax = plt.subplots(figsize=(6, 3.5))
-        for key, label in (("dp", "⟨Δp⟩/W"), ("F", "⟨F⟩/(A W)"), ("dMdt", "dM/dt/(A W)"),
-                           ("R", "rest R")):
-            ax.plot(tm, [r[key] for r in rows], "o-", ms=3, lw=0.8, label=label)
-        ax.axhline(0.0, color="k", lw=0.5)
-        ax.axhline(1.0, color="k", lw=0.5)
-        ax.set_xlabel("t [s] (window midpoints)")
-        ax.set_ylabel("share of the weight W")
-        ax.set_title("W = Δp + F/A − dM/dt/A + R, per window")
-        ax.legend(fontsize=7)
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
+        top.plot(tm, [r["dp"] for r in rows], "o-", ms=3, lw=0.8, label="⟨Δp⟩/W")
+        top.axhline(1.0, color="k", lw=0.5)
+        top.set_ylabel("share of W")
+        top.set_title("W = Δp + F/A − dM/dt/A + R, per window")
+        top.legend(fontsize=7)
+        for key, label in (("F", "⟨F⟩/(A W)"), ("dMdt", "dM/dt/(A W)"), ("R", "rest R")):
+            bottom.plot(tm, [r[key] for r in rows], "o-", ms=3, lw=0.8, label=label)
+        bottom.axhline(0.0, color="k", lw=0.5)
+        bottom.set_xlabel("t [s] (window midpoints)")
+        bottom.set_ylabel("share of W")
+        bottom.legend(fontsize=7)
         save_figure(fig, out / "momentum_budget.png")
     if "segregation_index" in s:
         fig, ax = plt.subplots(figsize=(6, 3.5))
