@@ -329,7 +329,8 @@ def instructions_benchmark(args: argparse.Namespace) -> int:
         print(f"{m:14s} {per_step[m]:.6e} instructions/step, of which the RAS model's "
               f"correct() {ras_step:.4e} ({100 * ras_step / per_step[m]:.2f} %); "
               f"{it:.2f} solver iterations/step")
-    for a, b in pairs:
+    for a, b in (("CS-shearRatio", "CS-none"), ("CS-none", "stock"),
+                 ("CS-shearRatio", "stock")):
         print(f"{a}/{b}: {per_step[a] / per_step[b]:.4f}")
     return 0
 
