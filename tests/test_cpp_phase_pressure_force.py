@@ -20,13 +20,12 @@ check resolves the face interpolation.
 from __future__ import annotations
 
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from cpp_cases.foamcase import (PLATFORM_LIB, ROOT, prepare_bed, read_field, run_steps)
+from cpp_cases.foamcase import PLATFORM_LIB, ROOT, prepare_bed, read_field, run_steps
 from mkt import foam
 from mkt.cases import budget
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from mkt import foam
 from mkt.cases import bed, budget
 
 G, R_GAS = 9.81, 8.314462618
@@ -135,7 +136,7 @@ def test_negative_controls(tmp_path):
     got = np.array([r["R"] for r in rows])
     assert not np.allclose(got, 1 - d - f, atol=1e-3)
     assert not np.allclose(got, 1 - d - f - dmdt, atol=1e-3)
-    t, cols = budget.foam.load_series(tmp_path / "run", budget.FORCE_FUNCTION, all_columns=True)
+    t, cols = foam.load_series(tmp_path / "run", budget.FORCE_FUNCTION, all_columns=True)
     wrong = cols[:, 0::3].sum(axis=1)             # x components
     _tf, right = budget.phase_pressure_force_series(tmp_path / "run")
     assert not np.allclose(wrong, right, rtol=1e-3)
