@@ -20,17 +20,13 @@ import math
 import numpy as np
 import pytest
 
+from cpp_cases.fakerun import header, write_column
 from mkt.cases import bed
 
 G, R = 9.81, 8.314462618
 LX, L, LZ = 0.2, 1.0, 0.05          # m: inlet area A = LX * LZ = 0.01 m2, column height L
 MOL_WEIGHT, T_GAS, P_OUT = 28.9, 600.0, 1.0e5
 RHO_S, V_S = 20.0, 0.004            # kg/m3, m3
-
-
-def _header(cls: str, obj: str) -> str:
-    return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-            f"    class {cls};\n    object {obj};\n}}\n")
 
 
 def _series(run, function, t, values, file="surfaceFieldValue.dat"):
@@ -42,22 +38,10 @@ def _series(run, function, t, values, file="surfaceFieldValue.dat"):
 
 def make_run(run, r, t, *, lz=LZ):
     """A fake bed run whose Δp/W is r(t) when read with the true area LX * LZ."""
-    (run / "system").mkdir(parents=True)
-    (run / "constant").mkdir()
-    (run / "0").mkdir()
-    (run / "system" / "blockMeshDict").write_text(
-        _header("dictionary", "blockMeshDict") + "scale 1;\nvertices\n(\n"
-        f"    (0 0 0) ({LX} 0 0) ({LX} {L} 0) (0 {L} 0)\n"
-        f"    (0 0 {lz}) ({LX} 0 {lz}) ({LX} {L} {lz}) (0 {L} {lz})\n);\n")
-    (run / "constant" / "thermophysicalProperties.air").write_text(
-        _header("dictionary", "thermophysicalProperties.air")
-        + f"mixture\n{{\n    specie\n    {{\n        molWeight {MOL_WEIGHT};\n    }}\n}}\n")
+    write_column(run, LX, L, lz, MOL_WEIGHT, T_GAS)
     (run / "constant" / "thermophysicalProperties.particles").write_text(
-        _header("dictionary", "thermophysicalProperties.particles")
+        header("dictionary", "thermophysicalProperties.particles")
         + f"mixture\n{{\n    equationOfState\n    {{\n        rho {RHO_S};\n    }}\n}}\n")
-    (run / "0" / "T.air").write_text(
-        _header("volScalarField", "T.air") + "dimensions [0 0 0 1 0 0 0];\n"
-        f"internalField uniform {T_GAS};\nboundaryField\n{{\n}}\n")
     rho_g = P_OUT * MOL_WEIGHT * 1e-3 / (R * T_GAS)
     weight = RHO_S * V_S * G * (1 - rho_g / RHO_S) / (LX * LZ)
     head = rho_g * G * L

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from cpp_cases.fakerun import header, write_column
 from mkt import foam
 from mkt.cases import bed, budget
 
@@ -32,11 +33,6 @@ D = [1.02, 0.97, 0.95, 1.01]                       # ⟨Δp⟩/W per window
 F = [0.01, 0.03, 0.04, 0.02]                       # ⟨F⟩/(A W) per window
 
 
-def _header(cls: str, obj: str) -> str:
-    return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-            f"    class {cls};\n    object {obj};\n}}\n")
-
-
 def _field(path, cls, values):
     if cls == "volScalarField":
         body = " ".join(repr(float(v)) for v in values)
@@ -44,7 +40,7 @@ def _field(path, cls, values):
     else:
         body = " ".join(f"({float(u)!r} {float(v)!r} {float(w)!r})" for u, v, w in values)
         dims = "[0 1 -1 0 0 0 0]"
-    path.write_text(_header(cls, path.name) + f"dimensions {dims};\n"
+    path.write_text(header(cls, path.name) + f"dimensions {dims};\n"
                     f"internalField nonuniform List<{'scalar' if cls == 'volScalarField' else 'vector'}> "
                     f"{len(values)} ( {body} );\nboundaryField\n{{\n}}\n")
 
@@ -66,19 +62,8 @@ def _series(run, function, t, columns, file):
 def make_run(run, grading="(1 1 1)"):
     """The synthetic run; returns the per-window closed form (dp, F, dMdt, R) / W."""
     rng = np.random.default_rng(7)
-    for sub in ("system", "constant", "0"):
-        (run / sub).mkdir(parents=True, exist_ok=True)
-    (run / "system" / "blockMeshDict").write_text(
-        _header("dictionary", "blockMeshDict") + "scale 1;\nvertices\n(\n"
-        f"    (0 0 0) ({LX} 0 0) ({LX} {L} 0) (0 {L} 0)\n"
-        f"    (0 0 {LZ}) ({LX} 0 {LZ}) ({LX} {L} {LZ}) (0 {L} {LZ})\n);\n"
-        f"blocks\n(\n    hex (0 1 2 3 4 5 6 7) (1 {NY} 1) simpleGrading {grading}\n);\n")
-    (run / "constant" / "thermophysicalProperties.air").write_text(
-        _header("dictionary", "thermophysicalProperties.air")
-        + f"mixture\n{{\n    specie\n    {{\n        molWeight {MOL_WEIGHT};\n    }}\n}}\n")
-    (run / "0" / "T.air").write_text(
-        _header("volScalarField", "T.air") + "dimensions [0 0 0 1 0 0 0];\n"
-        f"internalField uniform {T_GAS};\nboundaryField\n{{\n}}\n")
+    write_column(run, LX, L, LZ, MOL_WEIGHT, T_GAS,
+                 blocks=f"hex (0 1 2 3 4 5 6 7) (1 {NY} 1) simpleGrading {grading}")
     momentum = []
     for t in TIMES:
         (run / t).mkdir(exist_ok=True)

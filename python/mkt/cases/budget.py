@@ -89,19 +89,21 @@ def _uniform_cell_volume(run: Path, n_cells: int) -> tuple[float, float]:
 
 
 def momentum_budget(run: Path, phases: list[str], densities: list[float], weight: float,
-                    t_start: float = 0.0) -> dict[str, Any]:
+                    t_start: float = 0.0, drop: tuple | None = None) -> dict[str, Any]:
     """The budget W = Δp + F/A − dM/dt/A + R over each window between written times
     t ≥ t_start that the force series covers, in units of W.
 
-    Returns ``windows`` (per window: t_a, t_b, dp, F, dMdt, R, all / W) and the means
-    over the windows with their block-averaging errors (``mkt.dem.stats.blocking``)."""
+    ``drop``: the result of :func:`mkt.cases.bed.pressure_drop` for this run when the
+    caller has it already. Returns ``windows`` (per window: t_a, t_b, dp, F, dMdt, R,
+    all / W) and the means over the windows with their block-averaging errors
+    (``mkt.dem.stats.blocking``)."""
     from .bed import pressure_drop
 
     run = Path(run)
     if not weight > 0:
         raise ValueError(f"weight = {weight} Pa must be > 0")
     tf, force = phase_pressure_force_series(run)
-    tp, dp, _rho_g = pressure_drop(run)
+    tp, dp, _rho_g = drop if drop is not None else pressure_drop(run)
     # a window needs the series from its start: the first sample is one sampling
     # interval after the time the run (or its restart) started from
     lag = 1.5 * float(tf[1] - tf[0]) if len(tf) > 1 else 0.0

@@ -408,7 +408,8 @@ def multiphase_summary(run: Path, t_start: float | None = None) -> dict[str, Any
         summary["segregation_index"] = {"t": ts.tolist(), "S": s.tolist()}
     if (run / "postProcessing" / budget.FORCE_FUNCTION).is_dir():
         summary["momentum_budget"] = budget.momentum_budget(
-            run, phases, [_solids_density(run, k) for k in phases], weight, t0)
+            run, phases, [_solids_density(run, k) for k in phases], weight, t0,
+            drop=(t, dp, rho_g))
     return summary
 
 
