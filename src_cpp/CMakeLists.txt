@@ -128,6 +128,7 @@ set(MKT_SOURCES
   ${MKT_KT}/granularPressureModel/GarzoDufty/GarzoDuftyPressure.C
   ${MKT_KT}/frictionalStressModel/none/noneFrictionalStress.C
   ${MKT_KT}/ChialvoSundaresanModel/ChialvoSundaresanModel.C
+  ${MKT_KT}/interpolationSchemes/phasePressureSecant/phasePressureSecant.C
 )
 
 

@@ -122,3 +122,23 @@ def test_bad_case_input(tmp_path):
         cf.write_case(tmp_path / "x", _case(Theta_base=-1.0), prof)
     with pytest.raises(ValueError, match=r"n_outer = 0 is outside the valid range"):
         cf.write_case(tmp_path / "x", _case(n_outer=0), prof)
+    with pytest.raises(ValueError, match=r"phase_pressure = 'upwind' must be one of"):
+        cf.write_case(tmp_path / "x", _case(phase_pressure="upwind"), prof)
+    with pytest.raises(ValueError, match=r"phase_pressure = 'secant' needs the library"):
+        cf.write_case(tmp_path / "x", _case(phase_pressure="secant", variant="stock"), prof)
+    with pytest.raises(ValueError, match=r"face_momentum = False"):
+        cf.write_case(tmp_path / "x", _case(phase_pressure="secant", face_momentum=False), prof)
+
+
+def test_secant_run_selects_the_scheme(run, tmp_path):
+    """phase_pressure='secant' writes the fvSchemes key twoPhaseEulerFoam interpolates
+    (D + pPrime): the model's start-up log names the scheme, the default's does not."""
+    c, prof, case = run
+    sec = tmp_path / "secant"
+    cf.write_case(sec, _case(phase_pressure="secant", end_time=0.004, write_interval=0.004),
+                  prof)
+    foam1d.run_case(sec)
+    log = (sec / "log.twoPhaseEulerFoam").read_text()
+    assert "phase pressure on the faces: phasePressureSecant" in log
+    assert ("phase pressure on the faces: interpolate(pPrime)"
+            in (case / "log.twoPhaseEulerFoam").read_text())

@@ -46,7 +46,8 @@ the differences converge at second order to u 3.8e-5, Θ 4.6e-4, φ 1.4e-5 on N 
 column keeps a spurious cell velocity normal to the slope (face fluxes zero), and the
 normal balance pPrime ∇φ against the weight, steep near φc, is what does not converge
 (the compression work of that velocity in the Θ equation was tested and is not the
-cause). ``ThetaPressureGradient on`` is worse (a mode of period four cells in φ).
+cause; nor is the face value of pPrime: with ``phase_pressure="secant"`` the differences
+fall by 1–23 % and Θ still does not converge, ``cases/chute1D/convergence_secant.json``). ``ThetaPressureGradient on`` is worse (a mode of period four cells in φ).
 
 Variants (:data:`VARIANTS`): ``paper`` and ``refit`` (the ChialvoSundaresan RAS model of
 platform/lib with Table I or the DEM refit; each its own lid-loaded column and Θ_base) and
@@ -94,6 +95,13 @@ CHUTE_SET = {"h": 0.01, "theta": 25.0, "g": 9.81, "p_top": 25.0, "e": 0.9, "mu":
 p_top = 25 Pa (the weight of ≈ 2 d of the layer), e = 0.9, μ = 0.5; Θ at the base half
 the local (zero-flux, Bagnold) value there: a colder base, Θ boundary layer."""
 
+PHASE_PRESSURE = ("linear", "secant")
+"""The face value of pPrime in the phase-pressure term (:attr:`ChuteCase.phase_pressure`)."""
+
+SECANT_SCHEME = ('    "interpolate\\(.*pPrime\\.particles.*\\)" phasePressureSecant particles;\n')
+"""fvSchemes entry of the ``secant`` phase pressure: twoPhaseEulerFoam (pUf) interpolates
+D + pPrime.particles, named by the expression, so the key is a regular expression."""
+
 VARIANTS = ("paper", "refit", "stock")
 """Closures of the OpenFOAM column: the ChialvoSundaresan RAS model with the paper's
 constants or the DEM refit, or OpenFOAM's stock ``kineticTheory`` (Gidaspow viscosity and
@@ -133,6 +141,11 @@ class ChuteCase:
     """PIMPLE ``faceMomentum yes`` (twoPhaseEulerFoam's face-based momentum, pUf): the
     cell-based form (pU) leaves spurious normal cell velocities of ~0.5 mm/s in the
     steady column (0.2 mm/s with faceMomentum)."""
+    phase_pressure: str = "linear"
+    """The face value of pPrime in the solver's phase-pressure term: ``linear``
+    (interpolate(pPrime), v1912's) or ``secant`` (the library's ``phasePressureSecant``
+    interpolation scheme: the secant of p at fixed Θ between the face's two cells, so that
+    pPrime_f snGrad(φ) = snGrad(p); needs the library and ``face_momentum``)."""
 
     def check(self) -> None:
         foam1d.check_cells_and_positive(
@@ -143,6 +156,14 @@ class ChuteCase:
             raise ValueError(f"theta = {self.theta!r} degrees is outside the valid range (0, 90)")
         if self.variant not in VARIANTS:
             raise ValueError(f"variant = {self.variant!r} must be one of {VARIANTS}")
+        if self.phase_pressure not in PHASE_PRESSURE:
+            raise ValueError(f"phase_pressure = {self.phase_pressure!r} must be one of "
+                             f"{PHASE_PRESSURE}")
+        if self.phase_pressure == "secant" and (self.variant == "stock"
+                                                or not self.face_momentum):
+            raise ValueError(f"phase_pressure = 'secant' needs the library's model and "
+                             f"face_momentum = True (variant = {self.variant!r}, "
+                             f"face_momentum = {self.face_momentum!r})")
         if self.variant == "stock" and self.theta_pressure_gradient:
             raise ValueError("theta_pressure_gradient = True with variant = 'stock': stock "
                              "kineticTheory applies pPrime grad(phi) only (valid: False)")
@@ -351,6 +372,11 @@ adjustTimeStep  no;
     f.write_text(f.read_text().replace(
         "nOuterCorrectors 1;", f"nOuterCorrectors {c.n_outer};"
         + ("\n    faceMomentum     yes;" if c.face_momentum else "")))
+    if c.phase_pressure == "secant":
+        f = case / "system" / "fvSchemes"
+        f.write_text(f.read_text().replace(
+            "interpolationSchemes { default linear; }",
+            "interpolationSchemes\n{\n    default linear;\n" + SECANT_SCHEME + "}"))
     foam1d.write_block_mesh(case, c.n, c.h)
     zc = (np.arange(c.n) + 0.5) * c.h / c.n
     src = initial if initial is not None else {"z": prof.z, "u": prof.u, "Theta": prof.Theta,
@@ -427,7 +453,8 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                 end_time: float | dict[int, float] = 4.0, delta_t: float = 2e-3,
                 workdir: Path | None = None, progress: bool = True,
                 n_outer: int = 2, tol: float = 1e-10,
-                theta: float | None = None, nice: int = 10) -> dict[str, Any]:
+                theta: float | None = None, nice: int = 10,
+                phase_pressure: str = "linear") -> dict[str, Any]:
     """Run the 1-D OpenFOAM chute of :data:`CHUTE_SET` on meshes ``ns``; errors against
     the BVP (max over cells |f_OpenFOAM − f_BVP| / max |f_BVP|, f = u, Θ, φ).
 
@@ -461,11 +488,13 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                       Theta_base=Tb, e=s["e"], mu=s["mu"], variant=variant,
                       end_time=t_end, delta_t=dt_n, write_interval=wi,
                       n_correctors=max(1, int(n) // 12),
-                      theta_pressure_gradient=theta_pressure_gradient, n_outer=n_outer)
+                      theta_pressure_gradient=theta_pressure_gradient, n_outer=n_outer,
+                      phase_pressure=phase_pressure)
         if prof is None:
             prof = reference(c, tol=tol)
         case = (workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}"
-                          f"_outer{n_outer}_n{n}")
+                          f"_outer{n_outer}{'_secant' if phase_pressure == 'secant' else ''}"
+                          f"_n{n}")
         t0 = time.monotonic()
         write_case(case, c, prof, initial)
         wall = foam1d.run_case(case, nice=nice)
@@ -497,8 +526,11 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                  f"column), nOuterCorrectors {rows[0]['n_outer'] if rows else '?'}")
     if theta is not None:
         label += f", theta {s['theta']:g} deg"
+    if phase_pressure != "linear":
+        label += f", phase pressure {phase_pressure}"
     return {"label": label, "column": column_variant(variant),
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
+            "phase_pressure": phase_pressure,
             "set": s, "Theta_base": Tb, "U_lid": float(prof.u[-1]),
             "inventory": inventory(prof), "end_time": end_time, "delta_t": delta_t,
             "initial": "the BVP profile on the first mesh, then the previous mesh's end state",
@@ -518,7 +550,7 @@ def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> 
 
 def _series_key(s: dict[str, Any]) -> tuple:
     return (s["variant"], s["set"]["theta"], s["rows"][0].get("n_outer", 1) if s["rows"] else None,
-            s["theta_pressure_gradient"])
+            s["theta_pressure_gradient"], s.get("phase_pressure", "linear"))
 
 
 def merge_series(new: list[dict[str, Any]], path: Path = CONVERGENCE) -> dict[str, Any]:

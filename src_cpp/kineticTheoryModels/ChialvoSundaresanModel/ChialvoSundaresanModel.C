@@ -39,6 +39,9 @@ License
 #include "fvm.H"
 #include "fvc.H"
 #include "addToRunTimeSelectionTable.H"
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+#include "phaseSystem.H"
+#endif
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -154,6 +157,66 @@ void Foam::RASModels::ChialvoSundaresanModel::readCoeffs()
             dimViscosity,
             " [m^2/s]"
         );
+}
+
+
+bool Foam::RASModels::ChialvoSundaresanModel::checkPhasePressureScheme() const
+{
+    const word pPrimeName(IOobject::groupName("pPrime", phase_.name()));
+    const word plainKey("interpolate(" + pPrimeName + ')');
+#if defined(MKT_FAMILY_TWOPHASEEULERFOAM)
+    // twoPhaseEulerFoam (pUf/pEqn.H) interpolates D + pPrime, by that name
+    const word solverKey
+    (
+        "interpolate((turbulentDispersionModel:D+" + pPrimeName + "))"
+    );
+#else
+    // the reacting families (MomentumTransferPhaseSystem::phiFfs)
+    const word solverKey(plainKey);
+#endif
+
+    const dictionary& schemes = mesh_.schemesDict().subOrEmptyDict
+    (
+        "interpolationSchemes"
+    );
+    auto selects = [&schemes](const word& key)
+    {
+        const entry* e = schemes.findEntry(key, keyType::REGEX);
+        if (!e || !e->isStream())
+        {
+            return false;
+        }
+        ITstream& is = e->stream();
+        is.rewind();
+        const word scheme(is);
+        return scheme == "phasePressureSecant";
+    };
+
+    const bool forSolver = selects(solverKey);
+    if (!forSolver && selects(plainKey))
+    {
+        FatalIOErrorInFunction(schemes)
+            << "interpolation scheme phasePressureSecant for " << plainKey
+            << ": " MKT_FAMILY_NAME " interpolates pPrime as " << solverKey
+            << "; select the scheme for that name, e.g. "
+            << "\"interpolate\\(.*pPrime\\." << phase_.name()
+            << ".*\\)\" phasePressureSecant " << phase_.name() << ';'
+            << nl << exit(FatalIOError);
+    }
+    if (forSolver)
+    {
+        const dictionary& pimple =
+            mesh_.solutionDict().subOrEmptyDict("PIMPLE");
+        if (!pimple.lookupOrDefault<Switch>("faceMomentum", false))
+        {
+            FatalIOErrorInFunction(pimple)
+                << "interpolation scheme phasePressureSecant for " << solverKey
+                << " needs PIMPLE { faceMomentum yes; }: without it the "
+                << "solver interpolates rAU pPrime, not pPrime, and the "
+                << "scheme would not be used" << nl << exit(FatalIOError);
+        }
+    }
+    return forSolver;
 }
 
 
@@ -505,6 +568,7 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
     }
 
     readCoeffs();
+    const bool secant = checkPhasePressureScheme();
 
     if (type == typeName)
     {
@@ -521,7 +585,9 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
             << ", alphaMax " << alphaMax_.value()
             << ", alphaMinFriction " << alphaMinFriction_.value()
             << ", residualAlpha " << residualAlpha_.value()
-            << ", maxNut " << maxNut_.value() << nl;
+            << ", maxNut " << maxNut_.value() << nl
+            << "    phase pressure on the faces: "
+            << (secant ? "phasePressureSecant" : "interpolate(pPrime)") << nl;
 #if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
         Info<< "    continuousPhase " << continuous_.name()
             << " (drag pair " << phase.name() << '-' << continuous_.name()
@@ -681,6 +747,175 @@ Foam::tmp<Foam::surfaceScalarField>
 Foam::RASModels::ChialvoSundaresanModel::pPrimef() const
 {
     return fvc::interpolate(pPrime());
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::RASModels::ChialvoSundaresanModel::pPrimeSecant() const
+{
+    using namespace ChialvoSundaresanClosures;
+    const Constants& c = coeffs_.constants();
+
+    // The particle pressure as a function of the solids fraction phi the
+    // closures see, p(phi) = rho_s Theta H(phi) + pf(phi) (Eqs. 1, 4; pf the
+    // enduring-contact part), and on each face the secant
+    // (p(phi_N) - p(phi_P))/(phi_N - phi_P) between the face's two cells,
+    // the kinetic part at the face's Theta, gammaDot, d and rho_s (means of
+    // the two cells): then pPrime_f snGrad(phi) = snGrad(p) at those exactly,
+    // where interpolate(pPrime) snGrad(phi) is not where pPrime is steep
+    // (docs/cpp.md, "The phase-pressure secant"). Beyond the paper: a
+    // discretisation of the solvers' phase-pressure term.
+    const volScalarField phiS(solidsFraction(alpha_));
+#if defined(MKT_FAMILY_REACTINGMULTIPHASEEULERFOAM)
+    tmp<volScalarField> tTheta(continuous_.mixtureTheta(phiS, Theta_));
+
+    // The solids' frictional pressure: the phases' shares summed
+    // (frictionalStressModel JohnsonJacksonSummed: w F(phi) each, so the sum
+    // is F(phi); with one granular phase its own pressure)
+    const word& fType = frictionalStressModel_->type();
+    if
+    (
+        continuous_.granularPhases().size() > 1
+     && fType != "JohnsonJacksonSummed"
+     && fType != "none"
+    )
+    {
+        FatalErrorInFunction
+            << "phasePressureSecant: the secant of the frictional pressure "
+            << "over the summed solids fraction needs a frictionalStressModel "
+            << "that shares one F(phi) among the granular phases "
+            << "(JohnsonJacksonSummed or none); phase " << phase_.name()
+            << " has " << fType << nl << exit(FatalError);
+    }
+    tmp<volScalarField> tpf;
+    for (const word& n : continuous_.granularPhases())
+    {
+        tmp<volScalarField> tpfk
+        (
+            frictionalStressModel_->frictionalPressure
+            (
+                phase_.fluid().phases()[n],
+                alphaMinFriction_,
+                alphaMax_
+            )
+        );
+        if (tpf.valid())
+        {
+            tpf.ref() += tpfk();
+        }
+        else
+        {
+            tpf = tmp<volScalarField>::New(tpfk());
+        }
+    }
+#else
+    tmp<volScalarField> tTheta(Theta_);
+    tmp<volScalarField> tpf
+    (
+        frictionalStressModel_->frictionalPressure
+        (
+            phase_,
+            alphaMinFriction_,
+            alphaMax_
+        )
+    );
+#endif
+    tmp<volScalarField> tpfPrime
+    (
+        frictionalStressModel_->frictionalPressurePrime
+        (
+            phase_,
+            alphaMinFriction_,
+            alphaMax_
+        )
+    );
+    tmp<volScalarField> tda(phase_.d());
+
+    // The two cells of every face, and the face's Theta, gammaDot, d, rho_s
+    const tmp<surfaceScalarField> phiO(mkt::sideValues(phiS, 0));
+    const tmp<surfaceScalarField> phiN(mkt::sideValues(phiS, 1));
+    const tmp<surfaceScalarField> pfO(mkt::sideValues(tpf(), 0));
+    const tmp<surfaceScalarField> pfN(mkt::sideValues(tpf(), 1));
+    const tmp<surfaceScalarField> pfPrimeO(mkt::sideValues(tpfPrime(), 0));
+    const tmp<surfaceScalarField> pfPrimeN(mkt::sideValues(tpfPrime(), 1));
+    const surfaceScalarField Thetaf
+    (
+        0.5*(mkt::sideValues(tTheta(), 0) + mkt::sideValues(tTheta(), 1))
+    );
+    const surfaceScalarField gammaDotf
+    (
+        0.5*(mkt::sideValues(gammaDot_, 0) + mkt::sideValues(gammaDot_, 1))
+    );
+    const surfaceScalarField df
+    (
+        0.5*(mkt::sideValues(tda(), 0) + mkt::sideValues(tda(), 1))
+    );
+    const surfaceScalarField rhof
+    (
+        0.5*(mkt::sideValues(rho_, 0) + mkt::sideValues(rho_, 1))
+    );
+
+    tmp<surfaceScalarField> tres
+    (
+        surfaceScalarField::New
+        (
+            IOobject::groupName("pPrimeSecant", phase_.name()),
+            mesh_,
+            dimensionedScalar("zero", dimPressure, 0)
+        )
+    );
+
+    // Below dphiSecant the secant is the derivative at the face's mean phi
+    // (the difference quotient would be round-off); a negative slope (not
+    // met with Table I's g0 or JohnsonJackson) is clipped, as pPrime is the
+    // diffusivity of the implicit phase pressure
+    const scalar dphiSecant = 1e-10;
+    mkt::forEach
+    (
+        mkt::cellsAndFaces,
+        [&c, dphiSecant]
+        (
+            scalar& res,
+            const scalar aO, const scalar aN,
+            const scalar pO, const scalar pN,
+            const scalar ppO, const scalar ppN,
+            const scalar T, const scalar gd, const scalar d, const scalar rho
+        )
+        {
+            const scalar da = aN - aO;
+            if (mag(da) > dphiSecant)
+            {
+                const scalar HO = evaluateCellStatic(c, aO, T, gd, d).s.H;
+                const scalar HN = evaluateCellStatic(c, aN, T, gd, d).s.H;
+                res = (rho*max(T, 0.0)*(HN - HO) + (pN - pO))/da;
+            }
+            else
+            {
+                res =
+                    rho*max(T, 0.0)
+                   *evaluateCellStatic(c, 0.5*(aO + aN), T, gd, d).s.dHdphi
+                  + 0.5*(ppO + ppN);
+            }
+            res = max(res, 0.0);
+        },
+        tres.ref(),
+        phiO(), phiN(),
+        pfO(), pfN(),
+        pfPrimeO(), pfPrimeN(),
+        Thetaf, gammaDotf, df, rhof
+    );
+
+    // Zero on the non-coupled patches, as pPrime there (kineticTheory)
+    surfaceScalarField::Boundary& bres = tres.ref().boundaryFieldRef();
+    forAll(bres, patchi)
+    {
+        if (!mesh_.boundary()[patchi].coupled())
+        {
+            bres[patchi] = 0;
+        }
+    }
+
+    return tres;
 }
 
 
@@ -924,15 +1159,21 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         // this term carries (docs/cpp.md "The phase-pressure force").
         // Computed from the alpha and pPrime of this correct(): one alpha
         // solve behind the solver's own, which time averages do not see.
+        // The face value is the solvers' own: fvc::interpolate with the
+        // scheme fvSchemes names for interpolate(pPrime.<phase>) (linear,
+        // or phasePressureSecant), written as pPrimef.<phase>.
         const tmp<volScalarField> tpPrime(pPrime());
+        surfaceScalarField pPrimef(fvc::interpolate(tpPrime()));
         phasePressureForce_ = -fvc::reconstruct
         (
-            fvc::interpolate(tpPrime())*fvc::snGrad(alpha_)*mesh_.magSf()
+            pPrimef*fvc::snGrad(alpha_)*mesh_.magSf()
         );
 
         if (mesh_.time().writeTime())
         {
             tpPrime().write();
+            pPrimef.rename(IOobject::groupName("pPrimef", phase_.name()));
+            pPrimef.write();
         }
     }
 

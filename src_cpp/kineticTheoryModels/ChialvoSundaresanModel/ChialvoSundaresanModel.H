@@ -253,6 +253,11 @@ class ChialvoSundaresanModel
         //- Read and check the RAS-specific coefficients
         void readCoeffs();
 
+        //- Check that a phasePressureSecant selected in fvSchemes for this
+        //  phase's pPrime is what the solver uses (faceMomentum yes, the
+        //  name the family's solver interpolates); returns whether it is
+        bool checkPhasePressureScheme() const;
+
         //- The solids fraction the closures see: alpha (two phases), the
         //  sum of alpha over the granular phases (N phases)
         tmp<volScalarField> solidsFraction(const volScalarField& alpha) const;
@@ -350,6 +355,12 @@ public:
         //- Return the face-phase-pressure'
         // (derivative of phase-pressure w.r.t. phase-fraction)
         virtual tmp<surfaceScalarField> pPrimef() const;
+
+        //- pPrime on the faces as the secant of the particle pressure at
+        //  the face's Theta and gammaDot between the face's two cells, so that
+        //  pPrime_f snGrad(alpha) is the face difference of p (the
+        //  phasePressureSecant interpolation scheme; beyond the paper)
+        tmp<surfaceScalarField> pPrimeSecant() const;
 
         //- Return the effective stress tensor
         virtual tmp<volSymmTensorField> devRhoReff() const;

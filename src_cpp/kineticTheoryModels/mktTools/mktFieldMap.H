@@ -35,6 +35,12 @@ Description
           a new volScalarField (calculated patches) res with
           res[i] = op(f0[i], f1[i], ...) on the cells and on every patch face.
 
+    The same on surfaceFields (all arguments surfaceFields): forEach runs
+    over the internal faces and, with cellsAndFaces, the faces of every
+    patch; mkt::sideValues(vf, 0 or 1) gives the owner or the neighbour
+    cell's value of vf on every face (across couplings on coupled patches),
+    so that a closure of the two cells of a face is a forEach on faces.
+
     Writing a patch value by reference bypasses the patch type: write only
     into calculated fields on cellsAndFaces (results and diagnostics), and
     use mkt::cells plus correctBoundaryConditions() for a field with
@@ -49,6 +55,7 @@ SourceFiles
 #define mktFieldMap_H
 
 #include "volFields.H"
+#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -94,6 +101,32 @@ inline Field<Type>& part
     return f.boundaryFieldRef()[patchi];
 }
 
+//- The internal faces' values (patchi < 0) or those of patch patchi
+template<class Type>
+inline const Field<Type>& part
+(
+    const GeometricField<Type, fvsPatchField, surfaceMesh>& f,
+    const label patchi
+)
+{
+    return patchi < 0 ? f.primitiveField() : f.boundaryField()[patchi];
+}
+
+//- The same, writable
+template<class Type>
+inline Field<Type>& part
+(
+    GeometricField<Type, fvsPatchField, surfaceMesh>& f,
+    const label patchi
+)
+{
+    if (patchi < 0)
+    {
+        return f.primitiveFieldRef();
+    }
+    return f.boundaryFieldRef()[patchi];
+}
+
 //- op(parts[i]...) for i < n
 template<class Op, class... Parts>
 inline void apply(const label n, const Op& op, Parts&... parts)
@@ -120,14 +153,14 @@ struct assign
 } // End namespace detail
 
 
-//- op(f0[i], fs[i]...) on the cells and, with cellsAndFaces, on the faces
-//  of every patch
+//- op(f0[i], fs[i]...) on the cells (surfaceFields: the internal faces)
+//  and, with cellsAndFaces, on the faces of every patch
 template<class Op, class Field0, class... Fields>
 void forEach(const where w, const Op& op, Field0& f0, Fields&... fs)
 {
     detail::apply
     (
-        f0.mesh().nCells(),
+        detail::part(f0, -1).size(),
         op,
         detail::part(f0, -1),
         detail::part(fs, -1)...
@@ -164,6 +197,68 @@ tmp<volScalarField> fieldMap
     tmp<volScalarField> tres(volScalarField::New(name, f0.mesh(), dims));
 
     forEach(cellsAndFaces, detail::assign<Op>{op}, tres.ref(), f0, fs...);
+
+    return tres;
+}
+
+
+//- The values of vf on the two sides of every face, as surfaceFields
+//  (side = 0: the owner cell's; side = 1: the neighbour cell's; on a
+//  coupled patch the cell inside and the cell across the coupling; on the
+//  other patches both are the patch value)
+inline tmp<surfaceScalarField> sideValues
+(
+    const volScalarField& vf,
+    const label side
+)
+{
+    const fvMesh& mesh = vf.mesh();
+
+    // A copy with constraint patches only, evaluated, so that its coupled
+    // patches hold the cells across the coupling
+    volScalarField cf
+    (
+        volScalarField::New
+        (
+            vf.name() + "Coupled",
+            mesh,
+            dimensioned<scalar>("zero", vf.dimensions(), 0)
+        )
+    );
+    cf.primitiveFieldRef() = vf.primitiveField();
+    cf.correctBoundaryConditions();
+
+    tmp<surfaceScalarField> tres
+    (
+        surfaceScalarField::New
+        (
+            vf.name() + (side == 0 ? "Owner" : "Neighbour"),
+            mesh,
+            dimensioned<scalar>("zero", vf.dimensions(), 0)
+        )
+    );
+    surfaceScalarField& res = tres.ref();
+
+    const labelUList& cellOf = side == 0 ? mesh.owner() : mesh.neighbour();
+    scalarField& ri = res.primitiveFieldRef();
+    forAll(ri, facei)
+    {
+        ri[facei] = vf[cellOf[facei]];
+    }
+
+    forAll(res.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pc = cf.boundaryField()[patchi];
+        scalarField& rp = res.boundaryFieldRef()[patchi];
+        if (pc.coupled())
+        {
+            rp = side == 0 ? pc.patchInternalField() : pc.patchNeighbourField();
+        }
+        else
+        {
+            rp = vf.boundaryField()[patchi];
+        }
+    }
 
     return tres;
 }
