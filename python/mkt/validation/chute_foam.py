@@ -42,12 +42,15 @@ velocity of ~1 mm/s and φ off by 4.5e-3 on N = 25 and 50, not falling with the 
 
 Result (docs/validation.md, "The 1-D chute in OpenFOAM against the BVP"): at 30° (φ 0.48–0.555)
 the differences converge at second order to u 3.8e-5, Θ 4.6e-4, φ 1.4e-5 on N = 200; at 25°
-(φ 0.56–0.58, near φc) they come near 1e-3 on N = 100–200 but do not converge — the settled
+(φ 0.56–0.58, near φc) they converge only with a quarter of that time step (Δt0 = 5e-4 s:
+u 3.8e-5, Θ 3.3e-4, φ 1.5e-6 on N = 200, Θ at order 2.0); with Δt0 = 2e-3 s they come near
+1e-3 on N = 100–200 but do not converge — the settled
 column keeps a spurious cell velocity normal to the slope (face fluxes zero), and the
 normal balance pPrime ∇φ against the weight, steep near φc, is what does not converge
 (the compression work of that velocity in the Θ equation was tested and is not the
 cause; nor is the face value of pPrime: with ``phase_pressure="secant"`` the differences
-fall by 1–23 % and Θ still does not converge, ``cases/chute1D/convergence_secant.json``). ``ThetaPressureGradient on`` is worse (a mode of period four cells in φ).
+fall by 1–23 % and Θ still does not converge, ``cases/chute1D/convergence_secant.json``).
+``ThetaPressureGradient on`` is worse (a mode of period four cells in φ).
 
 Variants (:data:`VARIANTS`): ``paper`` and ``refit`` (the ChialvoSundaresan RAS model of
 platform/lib with Table I or the DEM refit; each its own lid-loaded column and Θ_base) and
@@ -144,8 +147,9 @@ class ChuteCase:
     phase_pressure: str = "linear"
     """The face value of pPrime in the solver's phase-pressure term: ``linear``
     (interpolate(pPrime), v1912's) or ``secant`` (the library's ``phasePressureSecant``
-    interpolation scheme: the secant of p at fixed Θ between the face's two cells, so that
-    pPrime_f snGrad(φ) = snGrad(p); needs the library and ``face_momentum``)."""
+    interpolation scheme: the secant of p at the face's Θ and γ̇ between the face's two
+    cells, so that pPrime_f snGrad(φ) = snGrad(p) at those; needs the library and
+    ``face_momentum``)."""
 
     def check(self) -> None:
         foam1d.check_cells_and_positive(
@@ -494,7 +498,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
             prof = reference(c, tol=tol)
         case = (workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}"
                           f"_outer{n_outer}{'_secant' if phase_pressure == 'secant' else ''}"
-                          f"_n{n}")
+                          f"{'' if delta_t == 2e-3 else f'_dt{delta_t:g}'}_n{n}")
         t0 = time.monotonic()
         write_case(case, c, prof, initial)
         wall = foam1d.run_case(case, nice=nice)
@@ -528,6 +532,8 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
         label += f", theta {s['theta']:g} deg"
     if phase_pressure != "linear":
         label += f", phase pressure {phase_pressure}"
+    if delta_t != 2e-3:
+        label += f", dt0 {delta_t:g} s"
     return {"label": label, "column": column_variant(variant),
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
             "phase_pressure": phase_pressure,
@@ -550,7 +556,8 @@ def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> 
 
 def _series_key(s: dict[str, Any]) -> tuple:
     return (s["variant"], s["set"]["theta"], s["rows"][0].get("n_outer", 1) if s["rows"] else None,
-            s["theta_pressure_gradient"], s.get("phase_pressure", "linear"))
+            s["theta_pressure_gradient"], s.get("phase_pressure", "linear"),
+            s.get("delta_t", 2e-3))
 
 
 def merge_series(new: list[dict[str, Any]], path: Path = CONVERGENCE) -> dict[str, Any]:
@@ -587,6 +594,7 @@ def convergence_records(conv: dict[str, Any]) -> list[Record]:
                          "Theta_base": s["Theta_base"],
                          "ThetaPressureGradient": "on" if s["theta_pressure_gradient"] else "off",
                          "nOuterCorrectors": r.get("n_outer", 1),
+                         "delta_t": r["delta_t"],
                          "phase_mean": "err_phase_mean" in r}
                 if s.get("column", s["variant"]) != s["variant"]:
                     state["column"] = s["column"]       # stock: the paper's column
@@ -625,7 +633,8 @@ def plot_convergence(conv: dict[str, Any], path: Path) -> Path:
             ax0.loglog(ns, [r.get("err_phase_mean", r["err"])[q] for r in s["rows"]],
                        mk + "-", color=col, ms=4, lw=1)
         handles.append(Line2D([], [], color=col, label=f"{s['variant']} {s['set']['theta']:g}°, "
-                              f"nOuter {s['rows'][0].get('n_outer', 1)}"))
+                              f"nOuter {s['rows'][0].get('n_outer', 1)}, "
+                              f"Δt {s['rows'][0]['delta_t']:g} s on N = {s['rows'][0]['n']}"))
     handles += [Line2D([], [], color="k", marker=mk, ls="none", label=q) for q, mk in marks.items()]
     if series and series[-1]["rows"]:
         s = series[-1]
@@ -671,9 +680,14 @@ SERIES = (
      "end_time": {25: 3.0, 50: 3.0, 100: 2.5, 200: 2.5}, "tol": 1e-10},
     {"theta": 30.0, "n_outer": 1, "ns": (25, 50, 100, 200),
      "end_time": {25: 3.0, 50: 3.0, 100: 2.0, 200: 1.5}, "tol": 1e-8},
+    {"theta": 25.0, "n_outer": 2, "ns": (25, 50, 100, 200),
+     "end_time": {25: 3.0, 50: 3.0, 100: 2.5, 200: 2.5}, "tol": 1e-10, "delta_t": 5e-4},
 )
 """The committed series of the paper's constants: angle, nOuterCorrectors, meshes, simulated
-time per mesh (s) and the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10)."""
+time per mesh (s), the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10) and
+the time step Δt0 (Δt = Δt0 min(1, 50/N); 2e-3 s where not given). The last one is the 25°
+series with a quarter of that step: the settled 25° states depend on Δt, and only there do
+they converge to the BVP (docs/validation.md)."""
 
 VARIANT_SERIES = {"paper": SERIES, "refit": (dict(SERIES[2], tol=1e-7),),
                   "stock": (dict(SERIES[2], ns=(25, 50, 100, 200, 400),
@@ -701,5 +715,5 @@ def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
             merge_series([verify_foam(ns=cfg["ns"], variant=v, end_time=cfg["end_time"],
                                       progress=progress, n_outer=cfg["n_outer"],
                                       tol=cfg["tol"], theta=cfg["theta"], workdir=wd,
-                                      nice=nice)])
+                                      nice=nice, delta_t=cfg.get("delta_t", 2e-3))])
     return load_convergence()
