@@ -28,8 +28,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cpp_cases.foamcase import (D_PARTICLE, RHO_PARTICLE, ROOT, clone, latest_time, lib_path,
-                                prepare_bed, read_field, run, run_steps, set_control,
+from cpp_cases.foamcase import (D_PARTICLE, RHO_PARTICLE, ROOT, clone, decompose, latest_time,
+                                lib_path, prepare_bed, read_field, run, run_steps, set_control,
                                 solver_ok)
 from mkt import model
 
@@ -105,9 +105,8 @@ def _faces(case: Path):
     return own, nei, fields, pf
 
 
-@pytest.mark.openfoam
-def test_the_face_value_is_the_secant_of_the_pressure(beds):
-    own, nei, f, pf = _faces(beds["secant"])
+def _check_secant(case: Path) -> None:
+    own, nei, f, pf = _faces(case)
     aP, aN = f["alpha"][own], f["alpha"][nei]
     T = 0.5 * (f["Theta"][own] + f["Theta"][nei])
     gd = 0.5 * (f["gammaDot"][own] + f["gammaDot"][nei])
@@ -124,6 +123,29 @@ def test_the_face_value_is_the_secant_of_the_pressure(beds):
     linear = 0.5 * (f["pPrime"][own] + f["pPrime"][nei])
     miss = np.abs(linear[big] - want) / np.maximum(np.abs(want), 1e-300)
     assert float(miss.max()) > 0.1, float(miss.max())
+
+
+@pytest.mark.openfoam
+def test_the_face_value_is_the_secant_of_the_pressure(beds):
+    _check_secant(beds["secant"])
+
+
+@pytest.mark.openfoam
+def test_the_secant_across_processor_boundaries(beds, tmp_path):
+    """mpirun -np 2, the simple decomposition cutting the column at half its height,
+    y = 0.5 m, which is the packed bed's surface (setFieldsDict: α = 0.55 below): the 30
+    faces on the processor boundary are the steepest of all. They take the cell across the
+    coupling, so the reconstructed face field is the secant of the reconstructed cell
+    fields on every face, those included."""
+    case = clone(beds["linear"], tmp_path / "np2")
+    _with_scheme(case, SECANT)
+    set_control(case, end_time=2e-4 * STEPS, libs=[str(lib_path(FAMILY))])
+    decompose(case, "simple", 2)
+    proc = run(case, ["mpirun", "--oversubscribe", "-np", "2", SOLVER, "-parallel"],
+               "log.solver")
+    assert solver_ok(proc.stdout)
+    run(case, ["reconstructPar", "-latestTime"], "log.reconstructPar")
+    _check_secant(case)
 
 
 @pytest.mark.openfoam
