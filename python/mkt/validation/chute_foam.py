@@ -702,10 +702,11 @@ def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
                workdir: Path | None = None, nice: int = 10) -> dict[str, Any]:
     """Run :func:`verify_foam` for ``variants`` and their entries of :data:`VARIANT_SERIES`,
     merging each finished series into :data:`CONVERGENCE` (:func:`merge_series`;
-    ``mkt validate run chute``; ~50 min on two loaded cores for the three variants). Every
-    committed series was written every odd number of steps (the last two writes are the
-    two alternating states); the 25° nOuterCorrectors 2 one (steady, not alternating)
-    predates the record of their mean's difference."""
+    ``mkt validate run chute``; ~80 min on two loaded cores for the three variants, 30 min
+    of it the 25° series with Δt0 = 5e-4 s). Every committed series was written every odd
+    number of steps (the last two writes are the two alternating states); the first 25°
+    nOuterCorrectors 2 one (steady, not alternating) predates the record of their mean's
+    difference."""
     for v in variants:
         if v not in VARIANT_SERIES:
             raise ValueError(f"variants: {v!r} must be one of {tuple(VARIANT_SERIES)}")
