@@ -832,28 +832,13 @@ Foam::RASModels::ChialvoSundaresanModel::pPrimeSecant() const
     tmp<volScalarField> tda(phase_.d());
 
     // The two cells of every face, and the face's Theta, gammaDot, d, rho_s
-    const tmp<surfaceScalarField> phiO(mkt::sideValues(phiS, 0));
-    const tmp<surfaceScalarField> phiN(mkt::sideValues(phiS, 1));
-    const tmp<surfaceScalarField> pfO(mkt::sideValues(tpf(), 0));
-    const tmp<surfaceScalarField> pfN(mkt::sideValues(tpf(), 1));
-    const tmp<surfaceScalarField> pfPrimeO(mkt::sideValues(tpfPrime(), 0));
-    const tmp<surfaceScalarField> pfPrimeN(mkt::sideValues(tpfPrime(), 1));
-    const surfaceScalarField Thetaf
-    (
-        0.5*(mkt::sideValues(tTheta(), 0) + mkt::sideValues(tTheta(), 1))
-    );
-    const surfaceScalarField gammaDotf
-    (
-        0.5*(mkt::sideValues(gammaDot_, 0) + mkt::sideValues(gammaDot_, 1))
-    );
-    const surfaceScalarField df
-    (
-        0.5*(mkt::sideValues(tda(), 0) + mkt::sideValues(tda(), 1))
-    );
-    const surfaceScalarField rhof
-    (
-        0.5*(mkt::sideValues(rho_, 0) + mkt::sideValues(rho_, 1))
-    );
+    const auto phiSides(mkt::sideValues(phiS));
+    const auto pfSides(mkt::sideValues(tpf()));
+    const auto pfPrimeSides(mkt::sideValues(tpfPrime()));
+    const tmp<surfaceScalarField> Thetaf(mkt::faceMean(tTheta()));
+    const tmp<surfaceScalarField> gammaDotf(mkt::faceMean(gammaDot_));
+    const tmp<surfaceScalarField> df(mkt::faceMean(tda()));
+    const tmp<surfaceScalarField> rhof(mkt::faceMean(rho_));
 
     tmp<surfaceScalarField> tres
     (
@@ -899,10 +884,10 @@ Foam::RASModels::ChialvoSundaresanModel::pPrimeSecant() const
             res = max(res, 0.0);
         },
         tres.ref(),
-        phiO(), phiN(),
-        pfO(), pfN(),
-        pfPrimeO(), pfPrimeN(),
-        Thetaf, gammaDotf, df, rhof
+        phiSides.first(), phiSides.second(),
+        pfSides.first(), pfSides.second(),
+        pfPrimeSides.first(), pfPrimeSides.second(),
+        Thetaf(), gammaDotf(), df(), rhof()
     );
 
     // Zero on the non-coupled patches, as pPrime there (kineticTheory)

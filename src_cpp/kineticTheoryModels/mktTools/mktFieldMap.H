@@ -37,9 +37,10 @@ Description
 
     The same on surfaceFields (all arguments surfaceFields): forEach runs
     over the internal faces and, with cellsAndFaces, the faces of every
-    patch; mkt::sideValues(vf, 0 or 1) gives the owner or the neighbour
-    cell's value of vf on every face (across couplings on coupled patches),
-    so that a closure of the two cells of a face is a forEach on faces.
+    patch; mkt::sideValues(vf) gives the owner and the neighbour cell's
+    values of vf on every face (across couplings on coupled patches), and
+    mkt::faceMean(vf) their mean, so that a closure of the two cells of a
+    face is a forEach on faces.
 
     Writing a patch value by reference bypasses the patch type: write only
     into calculated fields on cellsAndFaces (results and diagnostics), and
@@ -56,6 +57,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "surfaceFields.H"
+#include <utility>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -203,14 +205,11 @@ tmp<volScalarField> fieldMap
 
 
 //- The values of vf on the two sides of every face, as surfaceFields
-//  (side = 0: the owner cell's; side = 1: the neighbour cell's; on a
-//  coupled patch the cell inside and the cell across the coupling; on the
-//  other patches both are the patch value)
-inline tmp<surfaceScalarField> sideValues
-(
-    const volScalarField& vf,
-    const label side
-)
+//  (first: the owner cell's; second: the neighbour cell's; on a coupled
+//  patch the cell inside and the cell across the coupling; on the other
+//  patches both are the patch value), from one evaluated copy of vf
+inline std::pair<tmp<surfaceScalarField>, tmp<surfaceScalarField>>
+sideValues(const volScalarField& vf)
 {
     const fvMesh& mesh = vf.mesh();
 
@@ -228,39 +227,55 @@ inline tmp<surfaceScalarField> sideValues
     cf.primitiveFieldRef() = vf.primitiveField();
     cf.correctBoundaryConditions();
 
-    tmp<surfaceScalarField> tres
-    (
-        surfaceScalarField::New
+    std::pair<tmp<surfaceScalarField>, tmp<surfaceScalarField>> res;
+    for (const label side : {0, 1})
+    {
+        tmp<surfaceScalarField> tside
         (
-            vf.name() + (side == 0 ? "Owner" : "Neighbour"),
-            mesh,
-            dimensioned<scalar>("zero", vf.dimensions(), 0)
-        )
-    );
-    surfaceScalarField& res = tres.ref();
+            surfaceScalarField::New
+            (
+                vf.name() + (side == 0 ? "Owner" : "Neighbour"),
+                mesh,
+                dimensioned<scalar>("zero", vf.dimensions(), 0)
+            )
+        );
+        surfaceScalarField& sf = tside.ref();
 
-    const labelUList& cellOf = side == 0 ? mesh.owner() : mesh.neighbour();
-    scalarField& ri = res.primitiveFieldRef();
-    forAll(ri, facei)
-    {
-        ri[facei] = vf[cellOf[facei]];
+        const labelUList& cellOf = side == 0 ? mesh.owner() : mesh.neighbour();
+        scalarField& si = sf.primitiveFieldRef();
+        forAll(si, facei)
+        {
+            si[facei] = vf[cellOf[facei]];
+        }
+
+        forAll(sf.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& pc = cf.boundaryField()[patchi];
+            scalarField& sp = sf.boundaryFieldRef()[patchi];
+            if (pc.coupled())
+            {
+                sp = side == 0
+                   ? pc.patchInternalField()
+                   : pc.patchNeighbourField();
+            }
+            else
+            {
+                sp = vf.boundaryField()[patchi];
+            }
+        }
+
+        (side == 0 ? res.first : res.second) = tside;
     }
 
-    forAll(res.boundaryField(), patchi)
-    {
-        const fvPatchScalarField& pc = cf.boundaryField()[patchi];
-        scalarField& rp = res.boundaryFieldRef()[patchi];
-        if (pc.coupled())
-        {
-            rp = side == 0 ? pc.patchInternalField() : pc.patchNeighbourField();
-        }
-        else
-        {
-            rp = vf.boundaryField()[patchi];
-        }
-    }
+    return res;
+}
 
-    return tres;
+
+//- The mean of the two sides' values of vf on every face (sideValues)
+inline tmp<surfaceScalarField> faceMean(const volScalarField& vf)
+{
+    const auto s = sideValues(vf);
+    return 0.5*(s.first() + s.second());
 }
 
 
