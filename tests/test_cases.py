@@ -36,6 +36,14 @@ def test_short_bed_run_and_report(name, tmp_path):
     for png in ("pressure_drop.png", "bed_height.png", "profiles.png", f"snapshots_{name}.png"):
         assert (tmp_path / "report" / png).stat().st_size > 5000
     assert json.loads((tmp_path / "report" / "summary.json").read_text())[name]["time_steps"] == 50
+    # the solver log's largest alpha over every corrector bounds the written fields' (8 digits)
+    assert s["max_alpha_every_step"]["max_alpha"] >= s["max_alpha"] - 1e-8
+    assert 0 < s["max_alpha_every_step"]["t"] <= 0.01
+    if name != "fluidisedBedKineticTheory":        # the model's diagnostics (writeDiagnostics)
+        f = s["friction_below_onset"]
+        assert f["alphaMinFriction"] == 0.5 and f["cells_below_onset"] > 0
+        assert f["cells_with_friction_below_onset"] == 0
+        assert s["theta_peak"]["Theta"] == pytest.approx(s["max_Theta"], rel=1e-12)
     if name == "fluidisedBed":
         _check_written_pPrime(run / "0.01")
 

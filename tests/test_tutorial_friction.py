@@ -13,7 +13,7 @@ packing of Table II (frictionless spheres, 0.636) — and the README names the v
 beside φc(μ). The dictionaries are read with foamlib, as mkt.foam reads fields.
 
 The beds do not pass yet (they keep the stock onset 0.5; the onset at φc stops the
-run at the tutorials' time step, see the fluidisedBed README): their check is a strict
+run at the tutorials' time step and at half of it, see the fluidisedBed README): their check is a strict
 xfail, and a second test pins that the onset is their only problem. Controls: a copy
 with the onset at φc(0.3) = 0.596 passes and with 0.595 fails, an ``alphaMax`` above
 φc(0) fails, ``frictionalStressModel none`` passes.
@@ -78,7 +78,8 @@ def friction_problems(case: Path) -> list[str]:
 
 
 PENDING = ("the beds still start Johnson-Jackson at alphaMinFriction 0.5 < phic(0.3): "
-           "with 0.596 the bed stops at t = 1.3256 s at the tutorials' deltaT 2e-4 "
+           "with 0.596 the bed stops at t = 1.3256 s at the tutorials' deltaT 2e-4, and with "
+           "the default shearRatio at 1.2851 s at 1e-4 "
            "(fluidisedBed README, 'Enduring contacts and the packing limit')")
 
 

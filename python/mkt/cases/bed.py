@@ -24,7 +24,12 @@ Definitions (see also tutorials/*/README.md):
   on the solids (:func:`phase_pressure_force`, when the run writes ``pPrime``), from
   the written snapshots; reported beside Δp as a diagnostic (the other terms of the
   mixture momentum balance — solids stress on the inlet face, acceleration — are not
-  measured).
+  measured);
+* state diagnostics: the largest α over every corrector of every time step, from the
+  solver log (:func:`alpha_max_every_step`; the written fields miss excursions between
+  writes), the frictional viscosity below the frictional onset alphaMinFriction
+  (:func:`friction_below_onset`, from the written ``nuFric``) and the hottest written
+  cell with its local state (:func:`theta_peak`).
 """
 
 from __future__ import annotations
@@ -357,6 +362,106 @@ def _written_min_max(run: Path, field: str) -> list[tuple[float, float]]:
     return out
 
 
+def _cell_values(path: Path, n: int) -> np.ndarray:
+    """A written cell field's values on the n cells (a uniform field broadcast)."""
+    from foamlib import FoamFieldFile
+
+    return np.broadcast_to(np.asarray(FoamFieldFile(path).internal_field, dtype=float), (n,))
+
+
+_ALPHA_LINE = re.compile(r"^alpha\.particles volume fraction = \S+\s+Min\([^)]*\) = \S+"
+                         r"\s+Max\([^)]*\) = (\S+)")
+
+
+def alpha_max_every_step(log: Path) -> dict[str, float] | None:
+    """The largest solids fraction the two-phase solvers report over every PIMPLE
+    corrector of every time step (their log's ``alpha.particles volume fraction = …
+    Max(…) = …`` line) and the time step it was in; None if the log has no such line
+    (reactingMultiphaseEulerFoam prints per-phase fractions only). The log is read
+    line by line: a 40 s run at Δt = 1e-4 s writes ~10⁷ lines."""
+    best, t_best, t = -math.inf, math.nan, math.nan
+    with open(log, errors="replace") as f:
+        for line in f:
+            if line.startswith("Time = "):
+                try:
+                    t = float(line[7:])
+                except ValueError:
+                    pass
+            elif line.startswith("alpha.particles volume fraction"):
+                m = _ALPHA_LINE.match(line)
+                if m and float(m.group(1)) > best:
+                    best, t_best = float(m.group(1)), t
+    return None if best == -math.inf else {"max_alpha": best, "t": t_best}
+
+
+def _frictional_onset(run: Path) -> float | None:
+    """alphaMinFriction of the particle phase's RAS model (None without a frictional
+    stress model, or for a case that is not a two-phase bed)."""
+    from foamlib import FoamFile
+
+    f = run / "constant" / "turbulenceProperties.particles"
+    if not f.exists():
+        return None
+    ras = FoamFile(f).get("RAS", {})
+    coeffs = ras.get(f"{ras.get('RASModel')}Coeffs", {})
+    if coeffs.get("frictionalStressModel", "none") == "none" or "alphaMinFriction" not in coeffs:
+        return None
+    return float(coeffs["alphaMinFriction"])
+
+
+def friction_below_onset(run: Path, n: int) -> dict[str, Any] | None:
+    """Where the written frictional viscosity ``nuFric.particles`` (writeDiagnostics)
+    is non-zero below the onset alphaMinFriction: the largest value there, the number of
+    such cells over all written times, and the largest written α. None without the
+    field or a frictional model; ``n`` is the number of cells. (The written α has 8
+    digits: a cell within 1e-8 of the onset counts as at it.)"""
+    onset = _frictional_onset(run)
+    if onset is None:
+        return None
+    worst, n_cells, n_times, n_below = 0.0, 0, 0, 0
+    for p in foam.time_dirs(run):
+        if not (p / "nuFric.particles").exists():
+            continue
+        nu = _cell_values(p / "nuFric.particles", n)
+        a = _cell_values(p / "alpha.particles", n)
+        below = a < onset - 1e-8
+        n_times += 1
+        n_below += int(np.count_nonzero(below))
+        hit = below & (nu != 0)
+        n_cells += int(np.count_nonzero(hit))
+        if np.any(hit):
+            worst = max(worst, float(np.max(np.abs(nu[hit]))))
+    if n_times == 0:
+        return None
+    return {"alphaMinFriction": onset, "written_times": n_times, "cells_below_onset": n_below,
+            "cells_with_friction_below_onset": n_cells, "max_nuFric_below_onset": worst}
+
+
+def theta_peak(run: Path, centres: np.ndarray) -> dict[str, Any] | None:
+    """The hottest written cell: time, position, Θ and the local state there (α, and
+    with writeDiagnostics the shear rate γ̇ [1/s], shear production Jvis and collisional
+    dissipation Γ [W/m³], the radial distribution g0); None if Θ is not written."""
+    n = len(centres)
+    best = None
+    for p in foam.time_dirs(run):
+        if (p / "Theta.particles").exists():
+            th = _cell_values(p / "Theta.particles", n)
+            i = int(np.argmax(th))
+            if best is None or th[i] > best[2]:
+                best = (p, i, float(th[i]))
+    if best is None:
+        return None
+    p, i, th = best
+    out = {"t": float(p.name), "x": float(centres[i, 0]), "y": float(centres[i, 1]),
+           "Theta": th}
+    for key, field in (("alpha", "alpha.particles"), ("gammaDot", "gammaDot.particles"),
+                       ("Jvis", "Jvis.particles"), ("Gamma", "Gamma.particles"),
+                       ("g0", "gs0.particles")):
+        if (p / field).exists():
+            out[key] = float(_cell_values(p / field, n)[i])
+    return out
+
+
 def bed_summary(run: Path, t_start: float | None = None,
                 snapshots: tuple | None = None, drop: tuple | None = None,
                 force: tuple | None = None) -> dict[str, Any]:
@@ -413,9 +518,16 @@ def bed_summary(run: Path, t_start: float | None = None,
             # snapshots 1/writeInterval apart, treated as independent: a lower bound
             "dp_plus_F_naive_standard_error": float(np.std(bal, ddof=1) / math.sqrt(len(bal))),
         })
+    for key, value in (("theta_peak", theta_peak(run, centres)),
+                       ("friction_below_onset", friction_below_onset(run, len(centres)))):
+        if value is not None:
+            out[key] = value
     logs = sorted(run.glob("log.*Foam"))
     if logs:
         out.update(foam.execution(logs[0]))
+        every = alpha_max_every_step(logs[0])
+        if every is not None:
+            out["max_alpha_every_step"] = every
     return out
 
 

@@ -203,6 +203,22 @@ def _print_summaries(summaries: dict[str, Any]) -> None:
         if "min_Theta" in s:
             print(f"  Theta in [{s['min_Theta']:.3g}, {s['max_Theta']:.3g}] m2/s2, "
                   f"{'all fields finite' if s['finite'] else 'NON-FINITE VALUES'}")
+        if "theta_peak" in s:
+            pk = s["theta_peak"]
+            state = ", ".join(f"{k} {pk[k]:.3g}" for k in ("alpha", "gammaDot", "Jvis", "Gamma")
+                              if k in pk)
+            print(f"  hottest written cell: Theta {pk['Theta']:.3g} m2/s2 at t = {pk['t']:g} s, "
+                  f"x = {pk['x']:.4g} m, y = {pk['y']:.4g} m ({state})")
+        if "max_alpha_every_step" in s:
+            m = s["max_alpha_every_step"]
+            print(f"  largest alpha over every time step (solver log): {m['max_alpha']:.6g} "
+                  f"at t = {m['t']:g} s")
+        if "friction_below_onset" in s:
+            f = s["friction_below_onset"]
+            print(f"  frictional stress below alphaMinFriction {f['alphaMinFriction']:g}: "
+                  f"{f['cells_with_friction_below_onset']} of {f['cells_below_onset']} cells "
+                  f"({f['written_times']} written times), largest nuFric there "
+                  f"{f['max_nuFric_below_onset']:.3g} m2/s")
 
 
 def add_subparser(subparsers: argparse._SubParsersAction) -> None:
