@@ -411,10 +411,11 @@ def _frictional_onset(run: Path) -> float | None:
 
 def friction_below_onset(run: Path, n: int) -> dict[str, Any] | None:
     """Where the written frictional viscosity ``nuFric.particles`` (writeDiagnostics)
-    is non-zero below the onset alphaMinFriction: the largest value there, the number of
-    such cells over all written times, and the largest written α. None without the
-    field or a frictional model; ``n`` is the number of cells. (The written α has 8
-    digits: a cell within 1e-8 of the onset counts as at it.)"""
+    is non-zero below the onset alphaMinFriction: the number of such cells summed over
+    the written times, the largest value there, and the number of cells below the onset
+    (so that a zero is seen to mean something). None without the field or a frictional
+    model; ``n`` is the number of cells. (The written α has 8 digits: a cell within 1e-8
+    of the onset counts as at it.)"""
     onset = _frictional_onset(run)
     if onset is None:
         return None
