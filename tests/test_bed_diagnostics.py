@@ -71,7 +71,7 @@ def test_friction_below_onset(tmp_path, alpha_at_cell, counted):
     _field(run, "0.1", "nuFric.particles", nu)
     _field(run, "0.2", "alpha.particles", alpha)
     _field(run, "0.2", "nuFric.particles", 0.0)   # a uniform zero, as OpenFOAM writes it
-    got = bed.friction_below_onset(run, N)
+    got = bed.friction_below_onset(run, np.array([0.1, 0.2]), [alpha, alpha])
     below = 5 + int(counted)
     assert got["alphaMinFriction"] == 0.596 and got["written_times"] == 2
     assert got["cells_below_onset"] == 2 * below
@@ -83,8 +83,9 @@ def test_friction_below_onset_without_a_frictional_model(tmp_path):
     run = tmp_path / "run"
     _turbulence(run, 0.5, model="none")
     _field(run, "0.1", "nuFric.particles", 0.0)
-    assert bed.friction_below_onset(run, N) is None
-    assert bed.friction_below_onset(tmp_path / "nothing", N) is None
+    alphas = [np.zeros(N)]
+    assert bed.friction_below_onset(run, np.array([0.1]), alphas) is None
+    assert bed.friction_below_onset(tmp_path / "nothing", np.array([0.1]), alphas) is None
 
 
 def test_theta_peak(tmp_path):

@@ -102,14 +102,16 @@ def _faces(case: Path):
               for k in ("alpha", "Theta", "gammaDot", "pPrime")}
     pf = read_field(case, t, "pPrimef.particles")
     assert pf.size == nei.size
+    # the face's Theta and gammaDot: the mean of its two cells, as the scheme takes them
+    for k in ("Theta", "gammaDot"):
+        fields[k + "_f"] = 0.5 * (fields[k][own] + fields[k][nei])
     return own, nei, fields, pf
 
 
 def _check_secant(case: Path) -> None:
     own, nei, f, pf = _faces(case)
     aP, aN = f["alpha"][own], f["alpha"][nei]
-    T = 0.5 * (f["Theta"][own] + f["Theta"][nei])
-    gd = 0.5 * (f["gammaDot"][own] + f["gammaDot"][nei])
+    T, gd = f["Theta_f"], f["gammaDot_f"]
     big = np.abs(aN - aP) > 1e-6          # well above the round-off of the quotient
     assert big.sum() > 100
     want = np.maximum(_secant(aP[big], aN[big], T[big], gd[big]), 0.0)
@@ -156,8 +158,7 @@ def test_the_default_interpolation_writes_the_linear_mean(beds):
     assert float(np.abs(pf - linear).max()) / scale < 1e-13
     aP, aN = f["alpha"][own], f["alpha"][nei]
     big = np.abs(aN - aP) > 1e-6
-    T = 0.5 * (f["Theta"][own] + f["Theta"][nei])
-    gd = 0.5 * (f["gammaDot"][own] + f["gammaDot"][nei])
+    T, gd = f["Theta_f"], f["gammaDot_f"]
     sec = np.maximum(_secant(aP[big], aN[big], T[big], gd[big]), 0.0)
     assert float(np.max(np.abs(pf[big] - sec) / np.maximum(sec, 1e-300))) > 0.1
 

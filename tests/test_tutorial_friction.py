@@ -14,9 +14,9 @@ beside φc(μ). The dictionaries are read with foamlib, as mkt.foam reads fields
 
 The beds do not pass yet (they keep the stock onset 0.5; the onset at φc stops the
 run at the tutorials' time step and at half of it, see the fluidisedBed README): their
-check is a strict xfail, and a second test pins that the onset is their only problem. Controls: a copy
-with the onset at φc(0.3) = 0.596 passes and with 0.595 fails, an ``alphaMax`` above
-φc(0) fails, ``frictionalStressModel none`` passes.
+check is a strict xfail, and a second test pins that the onset is their only problem.
+Controls: a copy with the onset at φc(0.3) = 0.596 passes and with 0.595 fails, an
+``alphaMax`` above φc(0) fails, ``frictionalStressModel none`` passes.
 """
 from __future__ import annotations
 

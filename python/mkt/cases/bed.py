@@ -350,25 +350,6 @@ def _standard_error(x: np.ndarray) -> float:
     return blocking(np.asarray(x, dtype=float)).sem
 
 
-def _written_min_max(run: Path, field: str) -> list[tuple[float, float]]:
-    """(min, max) of a written cell field at every time directory that holds it."""
-    from foamlib import FoamFieldFile
-
-    out = []
-    for p in foam.time_dirs(run):
-        if (p / field).exists():
-            v = np.asarray(FoamFieldFile(p / field).internal_field, dtype=float)
-            out.append((float(np.min(v)), float(np.max(v))))
-    return out
-
-
-def _cell_values(path: Path, n: int) -> np.ndarray:
-    """A written cell field's values on the n cells (a uniform field broadcast)."""
-    from foamlib import FoamFieldFile
-
-    return np.broadcast_to(np.asarray(FoamFieldFile(path).internal_field, dtype=float), (n,))
-
-
 _ALPHA_LINE = re.compile(r"^alpha\.particles volume fraction = \S+\s+Min\([^)]*\) = \S+"
                          r"\s+Max\([^)]*\) = (\S+)")
 
@@ -409,22 +390,24 @@ def _frictional_onset(run: Path) -> float | None:
     return float(coeffs["alphaMinFriction"])
 
 
-def friction_below_onset(run: Path, n: int) -> dict[str, Any] | None:
+def friction_below_onset(run: Path, times: np.ndarray,
+                         alphas: list[np.ndarray]) -> dict[str, Any] | None:
     """Where the written frictional viscosity ``nuFric.particles`` (writeDiagnostics)
     is non-zero below the onset alphaMinFriction: the number of such cells summed over
     the written times, the largest value there, and the number of cells below the onset
     (so that a zero is seen to mean something). None without the field or a frictional
-    model; ``n`` is the number of cells. (The written α has 8 digits: a cell within 1e-8
-    of the onset counts as at it.)"""
+    model; ``times`` and ``alphas`` are the written α (:func:`_snapshots`). (The written α
+    has 8 digits: a cell within 1e-8 of the onset counts as at it.)"""
     onset = _frictional_onset(run)
     if onset is None:
         return None
+    alpha_at = dict(zip(times.tolist(), alphas))
     worst, n_cells, n_times, n_below = 0.0, 0, 0, 0
     for p in foam.time_dirs(run):
-        if not (p / "nuFric.particles").exists():
+        a = alpha_at.get(float(p.name))
+        if a is None or not (p / "nuFric.particles").exists():
             continue
-        nu = _cell_values(p / "nuFric.particles", n)
-        a = _cell_values(p / "alpha.particles", n)
+        nu = foam.read_field(p / "nuFric.particles", a.size)
         below = a < onset - 1e-8
         n_times += 1
         n_below += int(np.count_nonzero(below))
@@ -438,18 +421,27 @@ def friction_below_onset(run: Path, n: int) -> dict[str, Any] | None:
             "cells_with_friction_below_onset": n_cells, "max_nuFric_below_onset": worst}
 
 
-def theta_peak(run: Path, centres: np.ndarray) -> dict[str, Any] | None:
-    """The hottest written cell: time, position, Θ and the local state there (α, and
-    with writeDiagnostics the shear rate γ̇ [1/s], shear production Jvis and collisional
-    dissipation Γ [W/m³], the radial distribution g0); None if Θ is not written."""
-    n = len(centres)
-    best = None
+def _theta_scan(run: Path, n: int) -> tuple[list[tuple[float, float]], tuple | None]:
+    """One pass over the written ``Theta.particles``: (min, max) at every written time,
+    and (time folder, cell, value) of the largest value (None if Θ is not written)."""
+    extremes, best = [], None
     for p in foam.time_dirs(run):
         if (p / "Theta.particles").exists():
-            th = _cell_values(p / "Theta.particles", n)
+            th = foam.read_field(p / "Theta.particles", n)
             i = int(np.argmax(th))
+            extremes.append((float(np.min(th)), float(th[i])))
             if best is None or th[i] > best[2]:
                 best = (p, i, float(th[i]))
+    return extremes, best
+
+
+def theta_peak(run: Path, centres: np.ndarray, scan: tuple | None = None) -> dict[str, Any] | None:
+    """The hottest written cell: time, position, Θ and the local state there (α, and
+    with writeDiagnostics the shear rate γ̇ [1/s], shear production Jvis and collisional
+    dissipation Γ [W/m³], the radial distribution g0); None if Θ is not written.
+    ``scan``: the result of :func:`_theta_scan` when the caller has it."""
+    n = len(centres)
+    best = (scan if scan is not None else _theta_scan(run, n))[1]
     if best is None:
         return None
     p, i, th = best
@@ -459,7 +451,7 @@ def theta_peak(run: Path, centres: np.ndarray) -> dict[str, Any] | None:
                        ("Jvis", "Jvis.particles"), ("Gamma", "Gamma.particles"),
                        ("g0", "gs0.particles")):
         if (p / field).exists():
-            out[key] = float(_cell_values(p / field, n)[i])
+            out[key] = float(foam.read_field(p / field, n)[i])
     return out
 
 
@@ -500,7 +492,8 @@ def bed_summary(run: Path, t_start: float | None = None,
         "max_alpha": float(max(a.max() for a in alphas)),
         "finite": bool(all(np.all(np.isfinite(a)) for a in alphas)),
     }
-    thetas = _written_min_max(run, "Theta.particles")
+    scan = _theta_scan(run, len(centres))
+    thetas = scan[0]
     if thetas:
         out["min_Theta"], out["max_Theta"] = min(v[0] for v in thetas), max(v[1] for v in thetas)
         out["finite"] = out["finite"] and all(math.isfinite(v[0]) and math.isfinite(v[1])
@@ -519,8 +512,8 @@ def bed_summary(run: Path, t_start: float | None = None,
             # snapshots 1/writeInterval apart, treated as independent: a lower bound
             "dp_plus_F_naive_standard_error": float(np.std(bal, ddof=1) / math.sqrt(len(bal))),
         })
-    for key, value in (("theta_peak", theta_peak(run, centres)),
-                       ("friction_below_onset", friction_below_onset(run, len(centres)))):
+    for key, value in (("theta_peak", theta_peak(run, centres, scan)),
+                       ("friction_below_onset", friction_below_onset(run, times, alphas))):
         if value is not None:
             out[key] = value
     logs = sorted(run.glob("log.*Foam"))

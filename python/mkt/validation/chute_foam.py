@@ -98,6 +98,9 @@ CHUTE_SET = {"h": 0.01, "theta": 25.0, "g": 9.81, "p_top": 25.0, "e": 0.9, "mu":
 p_top = 25 Pa (the weight of ≈ 2 d of the layer), e = 0.9, μ = 0.5; Θ at the base half
 the local (zero-flux, Bagnold) value there: a colder base, Θ boundary layer."""
 
+DELTA_T0 = 2e-3
+"""The time step Δt0 [s] of the verification runs (Δt = Δt0 min(1, 50/N)) unless a series
+gives its own (:data:`SERIES`)."""
 PHASE_PRESSURE = ("linear", "secant")
 """The face value of pPrime in the phase-pressure term (:attr:`ChuteCase.phase_pressure`)."""
 
@@ -454,7 +457,7 @@ def compare_phase_mean(case: Path, prof: bvp.Profile, h: float) -> dict[str, flo
 
 def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
                 theta_pressure_gradient: bool = False,
-                end_time: float | dict[int, float] = 4.0, delta_t: float = 2e-3,
+                end_time: float | dict[int, float] = 4.0, delta_t: float = DELTA_T0,
                 workdir: Path | None = None, progress: bool = True,
                 n_outer: int = 2, tol: float = 1e-10,
                 theta: float | None = None, nice: int = 10,
@@ -498,7 +501,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
             prof = reference(c, tol=tol)
         case = (workdir / f"{variant}_{'tpg' if theta_pressure_gradient else 'notpg'}"
                           f"_outer{n_outer}{'_secant' if phase_pressure == 'secant' else ''}"
-                          f"{'' if delta_t == 2e-3 else f'_dt{delta_t:g}'}_n{n}")
+                          f"{'' if delta_t == DELTA_T0 else f'_dt{delta_t:g}'}_n{n}")
         t0 = time.monotonic()
         write_case(case, c, prof, initial)
         wall = foam1d.run_case(case, nice=nice)
@@ -532,7 +535,7 @@ def verify_foam(ns=(25, 50, 100, 200), variant: str = "paper",
         label += f", theta {s['theta']:g} deg"
     if phase_pressure != "linear":
         label += f", phase pressure {phase_pressure}"
-    if delta_t != 2e-3:
+    if delta_t != DELTA_T0:
         label += f", dt0 {delta_t:g} s"
     return {"label": label, "column": column_variant(variant),
             "variant": variant, "theta_pressure_gradient": theta_pressure_gradient,
@@ -557,7 +560,7 @@ def save_convergence(series: list[dict[str, Any]], path: Path = CONVERGENCE) -> 
 def _series_key(s: dict[str, Any]) -> tuple:
     return (s["variant"], s["set"]["theta"], s["rows"][0].get("n_outer", 1) if s["rows"] else None,
             s["theta_pressure_gradient"], s.get("phase_pressure", "linear"),
-            s.get("delta_t", 2e-3))
+            s.get("delta_t", DELTA_T0))
 
 
 def merge_series(new: list[dict[str, Any]], path: Path = CONVERGENCE) -> dict[str, Any]:
@@ -685,7 +688,7 @@ SERIES = (
 )
 """The committed series of the paper's constants: angle, nOuterCorrectors, meshes, simulated
 time per mesh (s), the BVP tolerance (bvp.chute at 30° exceeds 20 000 nodes with 1e-10) and
-the time step Δt0 (Δt = Δt0 min(1, 50/N); 2e-3 s where not given). The last one is the 25°
+the time step Δt0 (Δt = Δt0 min(1, 50/N); :data:`DELTA_T0` where not given). The last one is the 25°
 series with a quarter of that step: the settled 25° states depend on Δt, and only there do
 they converge to the BVP (docs/validation.md)."""
 
@@ -716,5 +719,5 @@ def run_series(progress: bool = True, variants: tuple[str, ...] = VARIANTS,
             merge_series([verify_foam(ns=cfg["ns"], variant=v, end_time=cfg["end_time"],
                                       progress=progress, n_outer=cfg["n_outer"],
                                       tol=cfg["tol"], theta=cfg["theta"], workdir=wd,
-                                      nice=nice, delta_t=cfg.get("delta_t", 2e-3))])
+                                      nice=nice, delta_t=cfg.get("delta_t", DELTA_T0))])
     return load_convergence()
