@@ -78,6 +78,20 @@ CASES = [
      "conductivityCorrection"),
     ("shearCorrection_unknown", _ras(OK + "        shearCorrection tableI;\n"),
      "shearCorrection"),
+    # shearRatioRoughSpheres (beyond the paper): its table of the particle pair
+    ("shearRatioRoughSpheres_without_rotationTable",
+     _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"), "rotationTable"),
+    ("rotationTable_of_another_mu",
+     _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"
+          "        rotationTable { e 0.8; mu 0.5; rho (0.1 1); aT (1 1); aR (0 0); }\n"), "mu"),
+    ("rotationTable_unequal_lengths",
+     _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"
+          "        rotationTable { e 0.8; mu 0.3; rho (0.1 1); aT (1 1 1); aR (0 0); }\n"),
+     "aT"),
+    ("rotationTable_not_increasing",
+     _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"
+          "        rotationTable { e 0.8; mu 0.3; rho (1 0.1); aT (1 1); aR (0 0); }\n"),
+     "rho"),
     ("residualAlpha_negative", _ras(OK + "        residualAlpha -1e-4;\n"), "residualAlpha"),
     ("maxNut_zero", _ras(OK + "        maxNut 0;\n"), "maxNut"),
     ("alphaMinFriction_above_alphaMax",

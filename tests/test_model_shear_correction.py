@@ -137,7 +137,7 @@ def test_limits_are_finite():
 
 
 def test_bad_value_is_refused():
-    with pytest.raises(ValueError, match="shearCorrection = 'tableI' must be one of none, shearRatio"):
+    with pytest.raises(ValueError, match="shearCorrection = .tableI. must be one of none, shearRatio, shearRatioRoughSpheres"):
         model.source_terms(0.3, 1.0, 1.0, 0.9, 0.5, 1e-3, 2500.0, shearCorrection="tableI")
 
 

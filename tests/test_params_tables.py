@@ -131,3 +131,27 @@ def test_atomic_write_leaves_no_partial_file(tmp_path, monkeypatch):
         fileio.atomic_write_text(target, "new")
     assert target.read_text() == "old"
     assert [x.name for x in tmp_path.iterdir()] == ["out.txt"]
+
+
+def test_rotation_table_reads_back_exactly(tmp_path):
+    """`mkt tables --rotation E,MU`: the rotationTable of shearRatioRoughSpheres reads back
+    (foamlib) bit for bit as mkt.rough_spheres.rotation_table, which the NumPy closure uses;
+    a bad pair is refused on the command line."""
+    import subprocess
+    import sys
+
+    from mkt.rough_spheres import rotation_table
+    path = tmp_path / "coeffs"
+    r = subprocess.run([sys.executable, "-m", "mkt.cli", "tables", "--rotation", "0.9,0.5",
+                        "--out", str(path)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    t = FoamFile(path)["rotationTable"]
+    ref = rotation_table(0.9, 0.5)
+    assert float(t["e"]) == 0.9 and float(t["mu"]) == 0.5
+    for key, v in (("rho", ref.rho), ("aT", ref.a_T), ("aR", ref.a_R)):
+        assert np.array_equal(np.asarray(t[key], dtype=float), v), key
+    for bad, word in (("0.9", "two numbers E,MU"), ("1.5,0.5", "e = 1.5"),
+                      ("0.9,-1", "mu = -1")):
+        r = subprocess.run([sys.executable, "-m", "mkt.cli", "tables", "--rotation", bad],
+                           capture_output=True, text=True)
+        assert r.returncode == 2 and word in r.stderr, (bad, r.stderr)

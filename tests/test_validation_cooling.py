@@ -76,8 +76,10 @@ def test_cli_json_and_exit_codes(tmp_path: Path) -> None:
     models = {x["model"] for x in recs if x["quantity"] == "s_star"}
     assert models == set(cooling.ALL_MODELS)
     rot = [x for x in recs if x["quantity"] == "Tr_over_T_end"]
-    assert {x["model"] for x in rot} == {cooling.ROUGH}
-    assert len(rot) == sum(x["model"] == cooling.ROUGH for x in recs) // 2
+    assert {x["model"] for x in rot} == {cooling.ROUGH, cooling.SPIN}
+    for m in (cooling.ROUGH, cooling.SPIN):
+        assert sum(x["model"] == m for x in rot) == sum(
+            x["model"] == m and x["quantity"] == "s_star" for x in recs)
     r = subprocess.run([*MKT, "validate", "report", "cooling", "--no-figures"],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0 and "roughSpheres: T_r/T at the window's end" in r.stdout, r.stdout
@@ -163,6 +165,14 @@ def test_openfoam_0d_cooling_matches_the_ode() -> None:
     assert max(s["max_rel_dev"]) < 1e-6
     paper_ode = fc.discrete_ode("paper", np.array(fc.PHIS), 0.7, 0.5, 2e-5, 20)[-1]
     assert np.min(np.abs(np.array(s["Theta_openfoam"][-1]) / paper_ode - 1)) > 1e-3
+    # shearCorrection shearRatioRoughSpheres (beyond the paper): Θ and the transported Θ_r
+    # of the RAS model = the discrete map with mkt.model's closure; negative control: Θ is
+    # not shearRatio's (eeff) cooling
+    r = fc.check_run(fc.SPIN, 0.7, 0.1, 2e-5, 20, writes=2)
+    assert max(r["max_rel_dev"]) < 1e-6 and max(r["max_rel_dev_Theta_r"]) < 1e-6
+    assert np.min(np.abs(np.array(r["Theta_openfoam"][-1]) / np.array(
+        fc.discrete_ode("shearRatio", np.array(fc.PHIS), 0.7, 0.1, 2e-5, 20)[-1]) - 1)) > 1e-4
+    assert r["Theta_r_openfoam"][-1][-1] < 0.999 * fc.RHO0_SPIN * fc.THETA0   # spin decays
     d = fc.check_run("paper", 1.0, 0.0, 1e-3, 10, mu_gas=fc.MU_GAS_DRAG, writes=1)
     assert max(d["max_rel_dev"]) < 1e-6
     assert max(d["max_rel_dev_closed_form"]) < 0.01          # first order in dt, 1e-3 s

@@ -42,6 +42,34 @@ def test_reduced_closures_agree_with_numpy(family, tmp_path):
     closed = [r for r in o.results if r.tol > 0]
     assert max(r.max_err for r in closed) <= 1e-12
     assert (tmp_path / f"closures-{family}.png").stat().st_size > 10_000
+    # shearCorrection shearRatioRoughSpheres (beyond the paper): every closure of each
+    # particle pair, the rotational loss included
+    for e, mu in points.SPIN_PAIRS:
+        for q in ("Gamma", "gammaCoeff", "Gamma_r", "p", "shearWeight"):
+            assert f"mktSpin.closures.{q} (e={e}, mu={mu})" in names
+
+
+def test_spin_closures_against_another_pairs_table_fail(tmp_path):
+    """The rotational check can fail: the C++ closures of (e, μ) = (0.7, 0.3) against
+    references built with the table of μ = 0.5 (a_T, a_R differ by tens of per cent)."""
+    from mkt.rough_spheres import rotation_table
+    pts = points.spin_point_set(points.model_point_set(DEFAULT, reduced=True), 0.7, 0.3)
+    cpp = verify._evaluate("twoPhaseEuler", pts,
+                           verify._spin_model_set(DEFAULT, None, 0.7, 0.3), tmp_path)
+    good = references.mkt_references(pts, DEFAULT, "mktSpin", "none", submodels=False,
+                                     shearCorrection="shearRatioRoughSpheres",
+                                     rotation=rotation_table(0.7, 0.3))
+    res = {r.name: r for r in cmp.compare(cpp, good)[0]}
+    assert res["mktSpin.closures.Gamma"].passed and res["mktSpin.closures.Gamma_r"].passed
+    other = rotation_table(0.7, 0.5)
+    wrong = references.mkt_references(pts, DEFAULT, "mktSpin", "none", submodels=False,
+                                      shearCorrection="shearRatioRoughSpheres",
+                                      rotation=type(other)(0.7, 0.3, other.kt_over_kn,
+                                                           other.rho, other.a_T, other.a_R))
+    res = {r.name: r for r in cmp.compare(cpp, wrong)[0]}
+    assert not res["mktSpin.closures.Gamma"].passed
+    assert not res["mktSpin.closures.Gamma_r"].passed
+    assert res["mktSpin.closures.p"].passed          # the rest does not see the table
 
 
 @pytest.mark.parametrize("family", ["twoPhaseEuler", "reacting"])

@@ -90,11 +90,18 @@ def _cmd_tables(args: argparse.Namespace) -> int:
 
     prm = _load_params(args.params)
     source = f"parameter file {args.params}" if args.params else "paper defaults"
+    rot = None
+    if args.rotation is not None:
+        if len(args.rotation) != 2:
+            raise ValueError(f"--rotation = {args.rotation!r} must be two numbers E,MU "
+                             "(the particles' restitution and friction coefficients)")
+        rot = (args.rotation[0], args.rotation[1])
     if args.out == "-":
-        sys.stdout.write(tables.coefficient_dictionary(prm, source=source, header=args.header))
+        sys.stdout.write(tables.coefficient_dictionary(prm, source=source, header=args.header,
+                                                       rotation=rot))
     else:
         path = tables.write_coefficient_dictionary(args.out, prm, source=source,
-                                                   header=args.header)
+                                                   header=args.header, rotation=rot)
         print(f"wrote {path}")
     return 0
 
@@ -168,6 +175,10 @@ def build_parser() -> argparse.ArgumentParser:
                                    "file; #include it inside ChialvoSundaresanCoeffs { }.")
     p.add_argument("--out", default="-", help="output file (default: standard output)")
     p.add_argument("--header", action="store_true", help="write a FoamFile header")
+    p.add_argument("--rotation", type=_floats("--rotation"), default=None, metavar="E,MU",
+                   help="also write the rotationTable of shearCorrection "
+                        "shearRatioRoughSpheres for particles of restitution E and "
+                        "friction MU (docs/model.md)")
     _add_params_option(p)
     p.set_defaults(func=_cmd_tables)
 

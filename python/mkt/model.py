@@ -25,7 +25,7 @@ Units: φ, e, μ dimensionless; T (granular temperature per unit mass) m²/s²;
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -45,7 +45,8 @@ __all__ = [
     "f", "eeff", "K_prime", "psi", "M", "M_dense", "beta", "I", "I_prime", "chi", "B",
     "eta", "delta_tau", "delta_Gamma", "kappa_star", "kappa", "lambda_bulk",
     "SteadyShear", "steady_shear", "SourceTerms", "source_terms",
-    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT", "shear_ratio", "shear_ratio_weight",
+    "SHEAR_CORRECTIONS", "SHEAR_CORRECTIONS_NUMPY", "SHEAR_CORRECTION_DEFAULT",
+    "shear_ratio", "shear_ratio_weight",
 ]
 
 
@@ -479,9 +480,16 @@ def delta_Gamma(phi: ArrayLike, H: ArrayLike, B: ArrayLike, Kprime_M: ArrayLike)
 # =============================================================================
 
 SHEAR_CORRECTIONS = ("none", "shearRatio")
-"""Values of ``shearCorrection``: Table I as printed, or weighted by the shear ratio."""
+"""Values of ``shearCorrection`` in both implementations (C++ and NumPy): Table I as
+printed, or weighted by the shear ratio."""
 
-ShearCorrection = Literal["none", "shearRatio"]
+SHEAR_CORRECTIONS_NUMPY = ("shearRatioRoughSpheres",)
+"""Values the NumPy reference has ahead of the C++ library (which refuses them, like any
+unknown value): ``shearRatioRoughSpheres``, shearRatio whose unsheared limit is the
+two-temperature theory of rough spheres, with a transported rotational temperature
+Θ_r (docs/model.md, "Unsheared states with spin")."""
+
+ShearCorrection = Literal["none", "shearRatio", "shearRatioRoughSpheres"]
 
 SHEAR_CORRECTION_DEFAULT: ShearCorrection = "shearRatio"
 """The default of ``shearCorrection`` in :func:`source_terms` and :func:`steady_shear`
@@ -491,9 +499,10 @@ supports (docs/validation.md). ``"none"`` is the paper as printed."""
 
 
 def _check_shear_correction(shearCorrection: str) -> None:
-    if shearCorrection not in SHEAR_CORRECTIONS:
+    valid = SHEAR_CORRECTIONS + SHEAR_CORRECTIONS_NUMPY
+    if shearCorrection not in valid:
         raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
-                         f"{', '.join(SHEAR_CORRECTIONS)}")
+                         f"{', '.join(valid)}")
 
 PHIF_TORQUATO = _PHIF_TORQUATO
 """φf of Torquato's g0, Eq. (12): the unsheared (isotropic) limit of g0 under shearRatio
@@ -754,10 +763,10 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
     dGam = delta_Gamma(p, Hv, Bv, KpM)
     etav = eta(Ip, ch, Bv, etas)
     T = Ms * g2
-    if shearCorrection == "shearRatio":
+    if shearCorrection != "none":
         w = _weight_at(gd * dd, T, Ms)[0]
         if not np.all(w == 1.0):
-            raise AssertionError("shearCorrection shearRatio: the steady-shear state must "
+            raise AssertionError(f"shearCorrection {shearCorrection}: the steady-shear state must "
                                  f"have w = 1, got min w = {np.min(w)!r}")
     pr = rs * Hv * T
     p_star = Hv * Ms
@@ -813,16 +822,37 @@ class SourceTerms:
     eeff: Array
     phic: Array
     etas: Array
+    Gamma_r: Array
 
     def as_dict(self) -> dict[str, Array]:
         return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def _check_rotation(rotation: Any, Theta_r: ArrayLike | None, e: Array,
+                    mu: Array) -> Array:
+    """Θ_r and the rotation table of ``shearCorrection shearRatioRoughSpheres``: both
+    given, Θ_r ≥ 0, the table made for the particles' e and μ (one pair)."""
+    from .rough_spheres import RotationTable
+    if Theta_r is None:
+        raise ValueError("Theta_r is required with shearCorrection shearRatioRoughSpheres "
+                         "(the rotational temperature, m²/s², >= 0)")
+    if not isinstance(rotation, RotationTable):
+        raise ValueError(f"rotation = {rotation!r} must be a mkt.rough_spheres.RotationTable "
+                         "with shearCorrection shearRatioRoughSpheres "
+                         "(mkt.rough_spheres.rotation_table(e, mu))")
+    for name, v, t in (("e", e, rotation.e), ("mu", mu, rotation.mu)):
+        if np.any(v != t):
+            raise ValueError(f"{name} = {_first(v, v != t)!r} differs from the rotation "
+                             f"table's {name} = {t!r}: valid is the table's particle pair")
+    return _check_nonnegative("Theta_r", Theta_r)
 
 
 def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLike,
                  mu: ArrayLike, d: ArrayLike, rho_s: ArrayLike,
                  params: Parameters = DEFAULT, *,
                  conductivityCorrection: Literal["none", "deltaTau"] = "none",
-                 shearCorrection: ShearCorrection = SHEAR_CORRECTION_DEFAULT) -> SourceTerms:
+                 shearCorrection: ShearCorrection = SHEAR_CORRECTION_DEFAULT,
+                 Theta_r: ArrayLike | None = None, rotation: Any = None) -> SourceTerms:
     """Per-cell quantities of the dynamic model, Table I, regularised (docs/model.md).
 
     Inputs: φ in [0, 1], T ≥ 0 (m²/s²), γ̇ ≥ 0 (1/s), e in (0, 1], μ ≥ 0, d > 0 (m),
@@ -839,6 +869,19 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     are weighted by the shear ratio r = γ̇d/√(T/M), so that the model is Table I
     exactly wherever r ≥ 1 (steady simple shear has r = 1) and Garzó–Dufty with
     eeff and Torquato's g0 at r = 0 (:func:`shear_ratio_weight`).
+    ``"shearRatioRoughSpheres"`` (NumPy only so far; docs/model.md, "Unsheared states
+    with spin") is shearRatio with the isotropic part of the dissipation taken from the
+    two-temperature theory of rough spheres instead of eeff,
+
+        Γ = (ρs/d) T^(3/2) [w K′ δΓ(Eq. 51) + (1 − w) K(e) a_T(Θ_r/T)],
+
+    K of Eq. (6) with the real e and the blended g0, and the rotational temperature
+    Θ_r (``Theta_r``, m²/s²) obeying (3/2) φ ρs DΘ_r/Dt = −Gamma_r with
+    Gamma_r = (ρs/d) K(e) a_R(Θ_r/T) T^(3/2) (W/m³; negative where spin is gained).
+    a_T, a_R come from ``rotation`` (:func:`mkt.rough_spheres.rotation_table` of the
+    particles' e and μ). w = 1, hence steady simple shear, is Table I exactly; at w = 0
+    it is the theory of docs/validation.md §1.8 with Torquato's g0. Other values
+    return Gamma_r = 0.
     """
     if conductivityCorrection not in ("none", "deltaTau"):
         raise ValueError(f"conductivityCorrection = {conductivityCorrection!r} must be "
@@ -847,12 +890,14 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     ee = _check_e(e)
     m = params.check_mu(mu)
     _check_e_mu(ee, m)
+    spin = shearCorrection == "shearRatioRoughSpheres"
+    Tr = _check_rotation(rotation, Theta_r, ee, m) if spin else np.zeros(())
     Tv = _check_nonnegative("T", T)
     gd = _check_nonnegative("gamma_dot", gamma_dot)
     dd = _check_positive("d", d)
     rs = _check_positive("rho_s", rho_s)
     p0 = _check_phi(phi, None, regularised=True)
-    p0, Tv, gd, ee, m, dd, rs = np.broadcast_arrays(p0, Tv, gd, ee, m, dd, rs)
+    p0, Tv, gd, ee, m, dd, rs, Tr = np.broadcast_arrays(p0, Tv, gd, ee, m, dd, rs, Tr)
 
     pe = np.maximum(p0, params.phiMin)
     phic = params.interpolate(params.phicTable, m)
@@ -864,7 +909,7 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     gdd = gd * dd
     gdd_chi = gdd                     # the γ̇d entering χ, Eq. (41)
     w = None
-    if shearCorrection == "shearRatio":
+    if shearCorrection != "none":
         w, gdd_ss = _shear_ratio_weight(pe, Tv, gdd, ee, ef, g, phic, params)
         gT, gTp = _g0_torquato(pe, phic, PHIF_TORQUATO, delta, True)
         g = g - (1.0 - w) * (g - gT)  # = g0 of Eq. (31) exactly where w = 1
@@ -897,6 +942,14 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     nuY = etas * (1.0 - ch) * Hv * Tv / np.maximum(gd, params.gammaDotMin)
     sqrtT = np.sqrt(Tv)
     gammaCoeff = (rs / dd) * Kp * dGam * sqrtT
+    Gamma_r = np.zeros_like(Tv)
+    if spin:
+        assert w is not None
+        aT, aR = rotation.factors(Tr / np.maximum(Tv, VSMALL))
+        Ks = _K(pe, g, ee)                     # K of Eq. (6): the real e, the blended g0
+        Km = Kp * dGam - (1.0 - w) * (Kp - Ks * aT)
+        gammaCoeff = np.where(w < 1.0, (rs / dd) * Km * sqrtT, gammaCoeff)  # Table I at w = 1
+        Gamma_r = (rs / dd) * Ks * aR * Tv * sqrtT
     dlam = dtau if conductivityCorrection == "deltaTau" else 1.0
     kap = kappa(pe, ee, g, Tv, dd, rs) * dlam
     return SourceTerms(
@@ -906,4 +959,4 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
         lambda_=lambda_bulk(pe, ee, g, Tv, dd), kappa=kap, Jvis=tau_i * gd,
         Gamma=gammaCoeff * Tv, gammaCoeff=gammaCoeff, delta_tau=dtau, delta_Gamma=dGam,
         chi=ch, Iprime=Ip, beta=bt, B=Bv, M=Ms, KprimeM=KpM, Kprime=Kp, J=Jv, psi=ps,
-        eeff=ef, phic=phic, etas=etas)
+        eeff=ef, phic=phic, etas=etas, Gamma_r=Gamma_r)

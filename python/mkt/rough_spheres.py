@@ -252,3 +252,34 @@ class FrictionalGas:
 def gas(e: float, mu: float, kt_over_kn: float = KT_OVER_KN) -> FrictionalGas:
     """The calibration's particles (contact law of the module doc), cached."""
     return FrictionalGas.contact(e, mu, kt_over_kn)
+
+
+@dataclass(frozen=True)
+class RotationTable:
+    """a_T(ρ) and a_R(ρ) of one particle pair, tabulated on the nodes ``rho`` (ρ = T_r/T,
+    geometric from 1e-3 to 1e3): the form the closure reads them in
+    (``shearCorrection shearRatioRoughSpheres`` of :func:`mkt.model.source_terms`,
+    docs/model.md).  Between nodes linear in ρ, outside them the end node's value: the
+    interpolation :meth:`FrictionalGas.history` integrates with, so the closure's cooling
+    ODE and the two-temperature theory's are the same equations."""
+    e: float
+    mu: float
+    kt_over_kn: float
+    rho: Array
+    a_T: Array
+    a_R: Array
+
+    def factors(self, rho: ArrayLike) -> tuple[Array, Array]:
+        """(a_T, a_R) at ρ ≥ 0 by the table's interpolation (any shape)."""
+        r = np.asarray(rho, dtype=float)
+        if np.any(~np.isfinite(r)) or np.any(r < 0):
+            raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
+        return np.interp(r, self.rho, self.a_T), np.interp(r, self.rho, self.a_R)
+
+
+@lru_cache(maxsize=64)
+def rotation_table(e: float, mu: float, kt_over_kn: float = KT_OVER_KN) -> RotationTable:
+    """The :class:`RotationTable` of the calibration's contact law at (e, μ, kt/kn), from
+    :func:`gas` (nothing fitted; cached)."""
+    grid, aT, aR = gas(e, mu, kt_over_kn)._table
+    return RotationTable(float(e), float(mu), float(kt_over_kn), grid, aT, aR)

@@ -17,7 +17,8 @@ from pathlib import Path
 from .fileio import atomic_write_text
 from .params import DEFAULT, Parameters
 
-__all__ = ["coefficient_dictionary", "write_coefficient_dictionary", "format_number"]
+__all__ = ["coefficient_dictionary", "write_coefficient_dictionary", "format_number",
+           "rotation_table_entry"]
 
 _ORDER = (
     ("muTable", "mu nodes of Table II"),
@@ -46,9 +47,36 @@ def format_number(x: float) -> str:
     return r[:-2] if r.endswith(".0") else r
 
 
+def rotation_table_entry(e: float, mu: float) -> str:
+    """The ``rotationTable`` sub-dictionary of ``shearCorrection shearRatioRoughSpheres``
+    (docs/model.md, "Unsheared states with spin"): a_T(ρ) and a_R(ρ) of the two-temperature
+    theory of the calibration's contact law at (e, μ) on its nodes ρ = Θ_r/Θ
+    (:func:`mkt.rough_spheres.rotation_table`), each number the shortest decimal that
+    reads back to the same double, so C++ and NumPy interpolate the same table."""
+    from .rough_spheres import KT_OVER_KN, rotation_table
+    t = rotation_table(float(e), float(mu))
+
+    def row(v) -> str:
+        return "(" + " ".join(format_number(x) for x in v) + ")"
+    return "\n".join([
+        "rotationTable  // two-temperature factors of rough spheres (mkt.rough_spheres)",
+        "{",
+        f"    e   {format_number(t.e)};",
+        f"    mu  {format_number(t.mu)};",
+        f"    // contact law: kt/kn = {format_number(KT_OVER_KN)}, solid spheres; "
+        f"{len(t.rho)} nodes rho = Theta_r/Theta",
+        f"    rho {row(t.rho)};",
+        f"    aT  {row(t.a_T)};",
+        f"    aR  {row(t.a_R)};",
+        "}",
+        ""])
+
+
 def coefficient_dictionary(params: Parameters = DEFAULT, *, source: str = "paper defaults",
-                           header: bool = False) -> str:
-    """Return the ``ChialvoSundaresanCoeffs`` entries as OpenFOAM dictionary text."""
+                           header: bool = False,
+                           rotation: tuple[float, float] | None = None) -> str:
+    """Return the ``ChialvoSundaresanCoeffs`` entries as OpenFOAM dictionary text; with
+    ``rotation`` = (e, μ) also the :func:`rotation_table_entry` of that particle pair."""
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     lines = [
         "/*--------------------------------*- C++ -*----------------------------------*\\",
@@ -80,13 +108,17 @@ def coefficient_dictionary(params: Parameters = DEFAULT, *, source: str = "paper
             text = format_number(value)
         lines.append(f"{key:<{width}}{text};  // {comment}")
     lines.append("")
+    if rotation is not None:
+        lines.append(rotation_table_entry(*rotation))
     return "\n".join(lines)
 
 
 def write_coefficient_dictionary(path: str | os.PathLike[str], params: Parameters = DEFAULT,
                                  *, source: str = "paper defaults",
-                                 header: bool = False) -> Path:
+                                 header: bool = False,
+                                 rotation: tuple[float, float] | None = None) -> Path:
     """Write :func:`coefficient_dictionary` atomically to ``path``; returns the path."""
     p = Path(path)
-    atomic_write_text(p, coefficient_dictionary(params, source=source, header=header))
+    atomic_write_text(p, coefficient_dictionary(params, source=source, header=header,
+                                                rotation=rotation))
     return p

@@ -36,6 +36,12 @@ solution is Haff's law
              T_r0/T0 and fitted over each replica's own window — so, unlike the others,
              its s* depends on the run (:func:`rough_prediction`); its T_r/T at the window's
              end is a second record (quantity ``Tr_over_T_end``).
+* ``shearRatioRoughSpheres`` the closure of that name (mkt.model.source_terms; beyond the
+             paper, NumPy only so far; docs/model.md "Unsheared states with spin"): at
+             γ̇ = 0, w = 0 and Γ = (ρs/d) K(e) a_T(Θ_r/T) T^(3/2) with Torquato's g0,
+             Θ_r carried by its own equation — integrated through source_terms from the
+             run's T_r0/T0 and fitted over each replica's window like ``roughSpheres``
+             (:func:`spin_prediction`); records s_star and Tr_over_T_end.
 
 :func:`solve_ode` integrates the ODE numerically with Γ from the model (a check on the
 closed form, tests/test_validation_cooling.py).
@@ -58,7 +64,9 @@ from .records import Record
 CASE = "cooling"
 MODELS = ("paper", "refit", "stock", "GD", "GD_eeff", "shearRatio")   # closures: s*(φ, e, μ)
 ROUGH = "roughSpheres"          # the two-temperature theory: s* of a run (its window)
-ALL_MODELS = (*MODELS, ROUGH)
+SPIN = "shearRatioRoughSpheres"  # the closure with a transported Θ_r: s* of a run
+SPIN_RTOL = 1e-8                 # its ODE's rtol: s* within 2e-6 of rtol 1e-10, 5x faster
+ALL_MODELS = (*MODELS, ROUGH, SPIN)
 REFIT_FILE = REPO_ROOT / "dem_calibration" / "fit" / "params.json"
 DATA_DIR = REPO_ROOT / "dem_calibration" / "data" / "validation" / "cooling"
 FIGURE_DIR = REPO_ROOT / "docs" / "figures" / "validation"
@@ -150,6 +158,101 @@ def _rough_prediction(phi: float, e: float, mu: float, rho0: float,
             ("Tr_over_T_end", float(np.mean([o[2] for o in out]))))
 
 
+def spin_prediction(point: dict[str, Any]) -> dict[str, float]:
+    """The ``shearRatioRoughSpheres`` closure for one DEM point, as :func:`rough_prediction`
+    (s* and T_r/T at the windows' start and end, means over the replicas), from the
+    closure's own source terms (:func:`closure_cooling`)."""
+    st = point["state"]
+    windows = tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
+                    for r in point["replicas"] if r.get("fit"))
+    key = (float(st["phi"]), float(st["e"]), float(st["mu"]),
+           float(point["metadata"]["settings"]["rot_ratio"]))
+    out = closure_cooling(key[0], key[1], key[2], key[3], windows)
+    return {"s_star": float(np.mean([o[0] for o in out])),
+            "Tr_over_T_start": float(np.mean([o[1] for o in out])),
+            "Tr_over_T_end": float(np.mean([o[2] for o in out]))}
+
+
+def closure_cooling(phi: float, e: float, mu: float, rho0: float,
+                    windows: tuple[tuple[float, float], ...], *, rtol: float = SPIN_RTOL
+                    ) -> list[tuple[float, float, float]]:
+    """Homogeneous cooling of the ``shearRatioRoughSpheres`` closure from T = 1,
+    Θ_r = rho0 (m²/s²; d = ρs = 1): (3/2) φ ρs dT/dt = −Γ, (3/2) φ ρs dΘ_r/dt = −Gamma_r,
+    both from :func:`mkt.model.source_terms` at γ̇ = 0, integrated in u = T^(−1/2) with
+    solve_ivp (DOP853). For each window (g0, g1) of growths of u (the DEM fit's): the
+    least-squares slope s* = d · du/dt over 201 points uniform in t between them, and
+    Θ_r/T at g0 and g1. Cached: the state points of one (e, μ, rho0) are integrated
+    together, one vectorised source_terms call per right-hand side, the first time any
+    of them is asked for (the records, the figures and the docs' table all ask)."""
+    for g0, g1 in windows:
+        if not 1.0 <= g0 < g1:
+            raise ValueError(f"window = {(g0, g1)!r}: valid is 1 <= g0 < g1")
+    _PENDING.setdefault((e, mu, rho0, rtol), set()).add((phi, windows))
+    key = (phi, e, mu, rho0, windows, rtol)
+    if key not in _CLOSURE_COOLING:
+        _integrate_group(e, mu, rho0, rtol)
+    return _CLOSURE_COOLING[key]
+
+
+_PENDING: dict[tuple, set] = {}
+_CLOSURE_COOLING: dict[tuple, list[tuple[float, float, float]]] = {}
+
+
+def register_spin_points(points: list[dict[str, Any]]) -> None:
+    """Queue every point for :func:`closure_cooling`, so that the first request integrates
+    each (e, μ, T_r0/T0) group once for all its φ (a speed-up: s* then differs from a
+    one-point integration by ~1e-6, the ODE tolerance, measured)."""
+    for p in points:
+        st = p["state"]
+        windows = tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
+                        for r in p["replicas"] if r.get("fit"))
+        if windows:
+            _PENDING.setdefault((float(st["e"]), float(st["mu"]),
+                                 float(p["metadata"]["settings"]["rot_ratio"]), SPIN_RTOL),
+                                set()).add((float(st["phi"]), windows))
+
+
+def _integrate_group(e: float, mu: float, rho0: float, rtol: float) -> None:
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import brentq
+
+    from ..rough_spheres import rotation_table
+    items = sorted(_PENDING.pop((e, mu, rho0, rtol)))
+    phis = np.array([it[0] for it in items])
+    g_end = np.array([max(w[1] for w in it[1]) for it in items])
+    n = len(items)
+    tab = rotation_table(e, mu)
+    c = 1.5 * phis
+
+    def rhs(_t: float, y: np.ndarray) -> np.ndarray:
+        u, tr = y[:n], y[n:]
+        T = u ** -2
+        st = model.source_terms(phis, T, 0.0, e, mu, 1.0, 1.0, DEFAULT,
+                                shearCorrection=SPIN, Theta_r=np.maximum(tr, 0.0),
+                                rotation=tab)
+        return np.concatenate([st.Gamma / (2.0 * c * T ** 1.5), -st.Gamma_r / c])
+
+    def done(_t: float, y: np.ndarray) -> float:
+        return float(np.min(y[:n] - g_end)) - 1e-6   # every window ends before t_end
+    done.terminal = True
+    done.direction = 1
+    sol = solve_ivp(rhs, (0.0, 1e9), np.concatenate([np.ones(n), np.full(n, rho0)]),
+                    method="DOP853", events=done, rtol=rtol, atol=1e-13, dense_output=True)
+    if not sol.success or not len(sol.t_events[0]):
+        raise RuntimeError(f"closure cooling ODE failed (e = {e}, mu = {mu}): {sol.message}")
+    t_end = sol.t_events[0][0]
+    for i, (phi, windows) in enumerate(items):
+        res = []
+        for g0, g1 in windows:
+            ta, tb = (brentq(lambda t, g=g: sol.sol(t)[i] - g, 0.0, t_end, xtol=1e-14,
+                             rtol=1e-14) for g in (g0, g1))
+            t = np.linspace(ta, tb, 201)
+            y = sol.sol(t)
+            rho = y[n + i] * y[i] ** 2
+            res.append((float(np.polyfit(t, y[i], 1)[0]), float(rho[0]), float(rho[-1])))
+        _CLOSURE_COOLING[(phi, e, mu, rho0, windows, rtol)] = res
+
+
 def dem_rotation(point: dict[str, Any]) -> tuple[float, float | None]:
     """DEM's T_r/T at the end of the fit windows: mean over replicas and its standard
     error (None with one replica)."""
@@ -171,13 +274,15 @@ def records(points: list[dict[str, Any]], models: tuple[str, ...] = ALL_MODELS
     """One record per DEM point and model: quantity s_star (and for roughSpheres also
     Tr_over_T_end)."""
     out = []
+    if SPIN in models:
+        register_spin_points(points)
     for p in points:
         st = p["state"]
         state = {"phi": st["phi"], "e": st["e"], "mu": st["mu"],
                  "N": p["box"]["N"], "L_over_d": round(p["box"]["L_over_d"], 2)}
         for m in models:
-            if m == ROUGH:
-                r = rough_prediction(p)
+            if m in (ROUGH, SPIN):
+                r = rough_prediction(p) if m == ROUGH else spin_prediction(p)
                 out.append(Record.compare(CASE, m, "s_star", state, p["s_star"],
                                           p["s_star_se"], r["s_star"]))
                 dem, se = dem_rotation(p)
@@ -201,7 +306,7 @@ def haff_gd_check(recs: list[Record], phi_max: float = 0.3, tol: float = 0.05
 
 # ---------------------------------------------------------------------------- figures
 _COLORS = {"paper": "C3", "refit": "C1", "stock": "C2", "GD": "C0", "GD_eeff": "C4",
-           "shearRatio": "C5", ROUGH: "C9"}
+           "shearRatio": "C5", ROUGH: "C9", SPIN: "C8"}
 
 
 def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
@@ -227,6 +332,9 @@ def plot_rates(points: list[dict[str, Any]], path: Path) -> Path:
                 ax.plot([p["state"]["phi"] for p in sel],
                         [rough_prediction(p)["s_star"] for p in sel], "D", mfc="none",
                         color=_COLORS[ROUGH], label=f"{ROUGH} (run's window)")
+                ax.plot([p["state"]["phi"] for p in sel],
+                        [spin_prediction(p)["s_star"] for p in sel], "s", mfc="none",
+                        color=_COLORS[SPIN], label=f"{SPIN} (run's window)")
                 ax.errorbar([p["state"]["phi"] for p in sel], [p["s_star"] for p in sel],
                             yerr=[2 * p["s_star_se"] for p in sel], fmt="ko", ms=4,
                             capsize=2, label="DEM (±2 se)")
@@ -393,18 +501,20 @@ def summary(recs: list[Record]) -> str:
             lines.append(f"{m:6s}: s* rel. error {100 * min(errs):+.1f} % ... "
                          f"{100 * max(errs):+.1f} % (worst {100 * worst:+.1f} %, "
                          f"median |err| {100 * float(np.median(np.abs(errs))):.1f} %)")
-    rot = [r.rel_error for r in recs if r.model == ROUGH and r.quantity == "Tr_over_T_end"
-           and r.state.get("mu", 0) > 0 and r.rel_error is not None]
-    if rot:
-        lines.append(f"{ROUGH}: T_r/T at the window's end, rel. error {100 * min(rot):+.1f} % "
-                     f"... {100 * max(rot):+.1f} % over {len(rot)} frictional points")
+    for m in (ROUGH, SPIN):
+        rot = [r.rel_error for r in recs if r.model == m and r.quantity == "Tr_over_T_end"
+               and r.state.get("mu", 0) > 0 and r.rel_error is not None]
+        if rot:
+            lines.append(f"{m}: T_r/T at the window's end, rel. error {100 * min(rot):+.1f} % "
+                         f"... {100 * max(rot):+.1f} % over {len(rot)} frictional points")
     return "\n".join(lines) + ("\n" if lines else "")
 
 
 def markdown_table(points: list[dict[str, Any]]) -> str:
     """The docs' table: DEM s* ± se, onset, box, and every model's s* with its error."""
     head = ("| φ | e | μ | N | L/d | DEM s* ± se | onset t* (replicas) | window T^-1/2 growth | "
-            + " | ".join(MODELS) + f" | {ROUGH} | T_r/T end: DEM | T_r/T end: {ROUGH} |")
+            + " | ".join(MODELS) + f" | {ROUGH} | {SPIN} | T_r/T end: DEM | "
+            f"T_r/T end: {ROUGH} |")
     lines = [head, "|" + "---|" * (10 + len(ALL_MODELS))]
     for p in points:
         st = p["state"]
@@ -419,6 +529,8 @@ def markdown_table(points: list[dict[str, Any]]) -> str:
             cells.append(f"{v:.3g} ({100 * (v / p['s_star'] - 1):+.0f} %)")
         r = rough_prediction(p)
         cells.append(f"{r['s_star']:.3g} ({100 * (r['s_star'] / p['s_star'] - 1):+.0f} %)")
+        c = spin_prediction(p)["s_star"]
+        cells.append(f"{c:.3g} ({100 * (c / p['s_star'] - 1):+.0f} %)")
         dem_r, _ = dem_rotation(p)
         cells += [f"{dem_r:.2f}", f"{r['Tr_over_T_end']:.2f}"]
         lines.append(f"| {st['phi']} | {st['e']} | {st['mu']} | {p['box']['N']} | "

@@ -20,6 +20,17 @@ The gas does not matter: its viscosity is the tutorial's 1e-12 Pa s, so K = 18 �
 (SchillerNaumann at Re → 0) ≈ 2e-5 φ kg/(m³ s) and 3K/gammaCoeff ≤ 2e-9 (stored as
 ``drag_over_dissipation``); the ODE carries the term anyway.
 
+``shearRatioRoughSpheres`` (beyond the paper; docs/model.md "Unsheared states with
+spin") carries the rotational temperature Θ_r, started at Θ_r0 = RHO0_SPIN Θ0; its
+step in the RAS model (ChialvoSundaresanModel::solveThetaR) is, with Gamma_r of the
+closures at (Θ^n, Θ_r^n),
+
+    1.5 φ ρs (Θ_r^{n+1} − Θ_r^n)/Δt = −L Θ_r^{n+1} − min(Gamma_r, 0),
+    L = max(Gamma_r, 0)/(Θ_r^n + 1e-6)
+
+(a loss implicit, a gain explicit), and Θ's gammaCoeff takes Θ_r^n; the discrete map
+:func:`discrete_ode` replicates both.
+
 Drag-only relaxation: e = 1, μ = 0 (no dissipation in either model) and μg = 1e-3 Pa s:
 Θ = Θ0 exp(−2 K t/(φ ρs)) = Θ0 exp(−36 μg t/(ρs d²)), the same for every φ.
 """
@@ -55,9 +66,11 @@ TOL = 1e-6
 RUNS = ([("paper", e, mu) for e in (0.7, 0.9) for mu in (0.0, 0.5)]
         + [("refit", e, mu) for e in (0.7, 0.9) for mu in (0.0, 0.5)]
         + [("shearRatio", e, mu) for e in (0.7, 0.9) for mu in (0.0, 0.5)]
+        + [("shearRatioRoughSpheres", e, mu) for e in (0.7, 0.9) for mu in (0.1, 0.5)]
         + [("stock", e, 0.0) for e in (0.7, 0.9)])
 
-SHEAR_CORRECTION = {"paper": "none", "refit": "none", "shearRatio": "shearRatio"}
+SHEAR_CORRECTION = {"paper": "none", "refit": "none", "shearRatio": "shearRatio",
+                    "shearRatioRoughSpheres": "shearRatioRoughSpheres"}
 """The ``shearCorrection`` each ChialvoSundaresan model runs with (written explicitly
 into the case, so the results do not depend on the default)."""
 
@@ -67,35 +80,60 @@ def drag_K(phi: np.ndarray | float, mu_gas: float) -> np.ndarray:
     return 18.0 * mu_gas * np.asarray(phi, dtype=float) / D ** 2
 
 
-def gamma_coeff(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float
-                ) -> np.ndarray:
-    """Γ/Θ [kg/(m³ s)] of model ``name`` at γ̇ = 0 (what the RAS model's gammaCoeff is)."""
+SPIN = "shearRatioRoughSpheres"
+RHO0_SPIN = 1.0                  # Θ_r0/Θ0 of the spin runs (equipartition, as the DEM)
+THETA_SMALL = 1e-6               # the RAS model's ThetaSmall [m²/s²]
+
+
+def gamma_coeff(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float,
+                theta_r: np.ndarray | None = None) -> np.ndarray:
+    """Γ/Θ [kg/(m³ s)] of model ``name`` at γ̇ = 0 (what the RAS model's gammaCoeff is;
+    ``theta_r`` for shearRatioRoughSpheres)."""
+    return _closures(name, phi, theta, e, mu, theta_r)[0]
+
+
+def _closures(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float,
+              theta_r: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(gammaCoeff, Gamma_r) of model ``name`` at γ̇ = 0."""
     from .cooling import STOCK_ALPHA_MAX, params_for
     phi = np.asarray(phi, dtype=float)
     theta = np.asarray(theta, dtype=float)
     if name in SHEAR_CORRECTION:
+        spin = {}
+        if name == SPIN:
+            from ..rough_spheres import rotation_table
+            spin = {"Theta_r": theta_r, "rotation": rotation_table(e, mu)}
         st = model.source_terms(phi, theta, 0.0, e, mu, D, RHO_S,
                                 params_for("refit" if name == "refit" else "paper"),
-                                shearCorrection=SHEAR_CORRECTION[name])
-        return np.asarray(st.gammaCoeff)
+                                shearCorrection=SHEAR_CORRECTION[name], **spin)
+        return np.asarray(st.gammaCoeff), np.asarray(st.Gamma_r)
     if name == "stock":
         g = stock.g0_SinclairJackson(phi, STOCK_ALPHA_MAX)
-        return RHO_S / D * model.K(phi, e, g) * np.sqrt(theta)
-    raise ValueError(f"model = {name!r} is unknown: valid are paper, refit, shearRatio, stock")
+        return RHO_S / D * model.K(phi, e, g) * np.sqrt(theta), np.zeros_like(phi)
+    raise ValueError(f"model = {name!r} is unknown: valid are paper, refit, shearRatio, "
+                     f"{SPIN}, stock")
 
 
 def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: int,
-                 mu_gas: float = MU_GAS, theta0: float = THETA0) -> np.ndarray:
-    """Θ after each of n Euler-implicit steps (lagged gammaCoeff), shape (n + 1, len(phi))."""
+                 mu_gas: float = MU_GAS, theta0: float = THETA0, *,
+                 rotational: bool = False) -> np.ndarray:
+    """Θ after each of n Euler-implicit steps (lagged gammaCoeff), shape (n + 1, len(phi));
+    with ``rotational`` (shearRatioRoughSpheres only) Θ_r instead, stepped as the module
+    doc says."""
     phi = np.asarray(phi, dtype=float)
     out = np.empty((n + 1, len(phi)))
     th = np.full(len(phi), theta0)
-    out[0] = th
+    tr = np.full(len(phi), RHO0_SPIN * theta0)
+    out[0] = tr if rotational else th
     K = drag_K(phi, mu_gas)
+    c = 1.5 * phi * RHO_S
     for k in range(n):
-        th = th / (1.0 + dt * (gamma_coeff(name, phi, th, e, mu) + 3.0 * K)
-                   / (1.5 * phi * RHO_S))
-        out[k + 1] = th
+        gc, gr = _closures(name, phi, th, e, mu, tr if name == SPIN else None)
+        th = th / (1.0 + dt * (gc + 3.0 * K) / c)
+        if name == SPIN:
+            loss = np.maximum(gr, 0.0) / (tr + THETA_SMALL)
+            tr = np.maximum((tr - dt * np.minimum(gr, 0.0) / c) / (1.0 + dt * loss / c), 0.0)
+        out[k + 1] = tr if rotational else th
     return out
 
 
@@ -153,6 +191,16 @@ def _prepare(case: Path, name: str, e: float, mu: float, mu_gas: float, dt: floa
                 body)
         if f"shearCorrection         {SHEAR_CORRECTION[name]};" not in t:
             raise RuntimeError(f"{tp}: no conductivityCorrection entry to put shearCorrection after")
+        if name == SPIN:
+            from ..tables import rotation_table_entry
+            table = "\n".join("        " + ln for ln in rotation_table_entry(e, mu).splitlines())
+            t = t.replace(f"shearCorrection         {SPIN};",
+                          f"shearCorrection         {SPIN};\n{table}", 1)
+            f = case / "0.orig" / "Theta_r.particles"
+            th = (case / "0.orig" / "Theta.particles").read_text()
+            f.write_text(re.sub(r"internalField\s+uniform [^;]+;",
+                                f"internalField   uniform {RHO0_SPIN * THETA0!r};",
+                                th.replace("Theta.particles", "Theta_r.particles")))
         tp.write_text(t)
     return ["-family", "twoPhaseEuler", "-model", model_name, "-e", repr(e), "-mu", repr(mu),
             "-phi", " ".join(repr(p) for p in PHIS), "-endTime", repr(n * dt),
@@ -184,18 +232,29 @@ def run_openfoam(name: str, e: float, mu: float, dt: float, n: int, *,
                                f"{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
         times = sorted((float(p.name), p.name) for p in case.iterdir()
                        if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name))
-        t_list, th_list, spread = [], [], 0.0
-        for t, tn in times:
-            v = np.asarray(FoamFieldFile(case / tn / "Theta.particles").internal_field,
-                           dtype=float)
+        t_list, th_list, tr_list, spread = [], [], [], 0.0
+
+        def block_means(path: Path) -> tuple[np.ndarray, float]:
+            v = np.asarray(FoamFieldFile(path).internal_field, dtype=float)
             if v.ndim == 0:
                 v = np.full(len(PHIS) * NZ, float(v))
             v = v.reshape(len(PHIS), NZ)
+            return v.mean(axis=1), float(np.max((v.max(1) - v.min(1)) / v.mean(1)))
+
+        for t, tn in times:
+            m, sp = block_means(case / tn / "Theta.particles")
             t_list.append(t)
-            th_list.append(v.mean(axis=1))
-            spread = max(spread, float(np.max((v.max(1) - v.min(1)) / v.mean(1))))
-    return {"t": np.array(t_list), "Theta": np.array(th_list), "spread": spread,
-            "wall_time_s": wall}
+            th_list.append(m)
+            spread = max(spread, sp)
+            if (case / tn / "Theta_r.particles").exists():
+                m, sp = block_means(case / tn / "Theta_r.particles")
+                tr_list.append(m)
+                spread = max(spread, sp)
+    out = {"t": np.array(t_list), "Theta": np.array(th_list), "spread": spread,
+           "wall_time_s": wall}
+    if tr_list:
+        out["Theta_r"] = np.array(tr_list)
+    return out
 
 
 def check_run(name: str, e: float, mu: float, dt: float, n: int, *,
@@ -207,19 +266,28 @@ def check_run(name: str, e: float, mu: float, dt: float, n: int, *,
     idx = np.rint(of["t"] / dt).astype(int)
     ref = ode[idx]
     dev = np.abs(of["Theta"] - ref) / ref
-    gc = gamma_coeff(name, phi, np.full(len(phi), THETA0), e, mu)
+    gc = gamma_coeff(name, phi, np.full(len(phi), THETA0), e, mu,
+                     np.full(len(phi), RHO0_SPIN * THETA0) if name == SPIN else None)
     out = {"model": name, "e": e, "mu": mu, "dt": dt, "steps": n, "mu_gas": mu_gas,
            "phi": list(PHIS), "t": of["t"].tolist(), "Theta_openfoam": of["Theta"].tolist(),
            "Theta_ode": ref.tolist(), "max_rel_dev": dev.max(axis=0).tolist(),
            "cell_spread": of["spread"], "wall_time_s": of["wall_time_s"],
            "drag_over_dissipation": (3 * drag_K(phi, mu_gas) / np.maximum(gc, 1e-300)).tolist()}
+    if name == SPIN:
+        if "Theta_r" not in of:
+            raise RuntimeError(f"0-D cooling run ({name}): no Theta_r.particles written")
+        ref_r = discrete_ode(name, phi, e, mu, dt, n, mu_gas, rotational=True)[idx]
+        out["Theta_r_openfoam"] = of["Theta_r"].tolist()
+        out["Theta_r_ode"] = ref_r.tolist()
+        out["max_rel_dev_Theta_r"] = (np.abs(of["Theta_r"] - ref_r) / ref_r).max(0).tolist()
     if gc.max() > 0:
         t_end = float(of["t"][-1])
         s = (of["Theta"][-1] ** -0.5 - THETA0 ** -0.5) / t_end       # 1/m
         out["s_star_openfoam"] = (s * D).tolist()
-        from .cooling import s_star
-        exact = np.array([s_star(name, p, e, mu) for p in PHIS])
-        out["s_star_closed_form"] = exact.tolist()
+        if name != SPIN:           # the two-temperature closure has no closed form
+            from .cooling import s_star
+            exact = np.array([s_star(name, p, e, mu) for p in PHIS])
+            out["s_star_closed_form"] = exact.tolist()
     else:  # drag only: closed form exp(-2 K t/(phi rho_s))
         K = drag_K(phi, mu_gas)
         closed = THETA0 * np.exp(-2.0 * K[None, :] * of["t"][:, None] / (phi * RHO_S))
@@ -237,7 +305,8 @@ def run_all(progress: bool = True, out: Path = RESULT_FILE) -> dict[str, Any]:
                            "cooling": [], "drag_only": [], "refinement": []}
     t0 = time.perf_counter()
     for name, e, mu in RUNS:
-        smax = max(s_star(name, p, e, mu) for p in PHIS) / D
+        # the time scale (for the spin closure that of GD, the same order)
+        smax = max(s_star(name if name != SPIN else "GD", p, e, mu) for p in PHIS) / D
         t_end = 2.0 * THETA0 ** -0.5 / smax            # fastest block: T^-1/2 tripled
         r = check_run(name, e, mu, t_end / STEPS, STEPS)
         res["cooling"].append(r)

@@ -35,7 +35,8 @@ from .. import params as params_mod
 from ..errors import Failed
 from ..fileio import atomic_write_text
 from ..params import Parameters
-from ..tables import coefficient_dictionary
+from ..rough_spheres import rotation_table
+from ..tables import coefficient_dictionary, rotation_table_entry
 from . import compare as cmp
 from . import points as pts_mod
 from . import references as refs
@@ -221,9 +222,48 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
                                                           shearCorrection=sc).items()
                     if k.startswith(prefix + ".")})
     results, errs = cmp.compare(cpp, ref)
+    # shearCorrection shearRatioRoughSpheres: one particle pair per table, so one run
+    # per pair, the states of that pair with a rotational temperature
+    n_spin = 0
+    for e, mu in pts_mod.SPIN_PAIRS:
+        sp = pts_mod.spin_point_set(pts, e, mu)
+        n_spin += len(sp)
+        with tempfile.TemporaryDirectory(prefix="mkt-verify-", dir=workdir) as tmp:
+            c2 = _evaluate(family, sp, _spin_model_set(params, coeffs_file, e, mu), Path(tmp))
+        tab = rotation_table(e, mu)
+        r2 = {k: v for k, v in refs.mkt_references(sp, params, "mktSpin", "none",
+                                                    submodels=False,
+                                                    shearCorrection="shearRatioRoughSpheres",
+                                                    rotation=tab).items()
+              if k.startswith("mktSpin.") or k == "in.Theta_r"}
+        res2, _ = cmp.compare(c2, r2)
+        for r in res2:
+            r.name = f"{r.name} (e={e}, mu={mu})"
+        results += res2
     title = (f"mkt closures, {family} family ({runner.FAMILIES[family][1]}): "
-             f"{len(pts)} states{' (reduced set)' if reduced else ''}")
+             f"{len(pts)} states{' (reduced set)' if reduced else ''}, "
+             f"and {n_spin} with a rotational temperature")
     return _finish(title, results, errs, pts, out, f"closures-{family}", t0)
+
+
+def _spin_model_set(params: Parameters, coeffs_file: Path | None, e: float, mu: float) -> str:
+    """The model set of shearCorrection shearRatioRoughSpheres for one particle pair."""
+    body = _indent(_coeffs_body(params, coeffs_file), 8)
+    table = _indent(rotation_table_entry(e, mu), 12)
+    return f"""\
+    mktSpin
+    {{
+        prefix                  mktSpin;
+        closures                yes;
+        conductivityCorrection  none;
+        ChialvoSundaresanCoeffs
+        {{
+{body}
+            mu 0;
+            shearCorrection shearRatioRoughSpheres;
+{table}
+        }}
+    }}"""
 
 
 def verify_stock(family: str = "twoPhaseEuler", reduced: bool = False, out: Path | None = None,

@@ -15,7 +15,8 @@ import numpy as np
 from .. import model
 from ..params import Parameters
 
-__all__ = ["PointSet", "model_point_set", "stock_point_set", "steady_shear_set"]
+__all__ = ["PointSet", "model_point_set", "stock_point_set", "steady_shear_set",
+           "spin_point_set", "SPIN_PAIRS"]
 
 
 @dataclass
@@ -30,18 +31,44 @@ class PointSet:
     g0: np.ndarray
     g0prime: np.ndarray
     tag: np.ndarray
+    Theta_r: np.ndarray | None = None     # rotational temperature (shearRatioRoughSpheres)
 
     def __len__(self) -> int:
         return self.phi.size
 
     def states(self) -> dict[str, np.ndarray]:
         """The state columns in the names of the C++ application."""
-        return {"alpha": self.phi, "Theta": self.T, "gammaDot": self.gamma_dot, "e": self.e,
-                "mu": self.mu, "d": self.d, "rho": self.rho_s, "g0": self.g0,
-                "g0prime": self.g0prime}
+        out = {"alpha": self.phi, "Theta": self.T, "gammaDot": self.gamma_dot, "e": self.e,
+               "mu": self.mu, "d": self.d, "rho": self.rho_s, "g0": self.g0,
+               "g0prime": self.g0prime}
+        if self.Theta_r is not None:
+            out["Theta_r"] = self.Theta_r
+        return out
 
     def subset(self, mask: np.ndarray) -> "PointSet":
-        return PointSet(**{k: getattr(self, k)[mask] for k in self.__dataclass_fields__})
+        return PointSet(**{k: (None if getattr(self, k) is None else getattr(self, k)[mask])
+                           for k in self.__dataclass_fields__})
+
+
+SPIN_PAIRS = ((0.7, 0.3), (0.99, 1.0))
+"""(e, μ) of the shearCorrection shearRatioRoughSpheres checks: in the full and the reduced
+set, one rotation table each (the table is for one particle pair)."""
+
+SPIN_RATIOS = (0.0, 0.05, 0.9, 3.0, 50.0, 1e4)
+"""Θ_r/Θ of the spin states: 0, inside the table (1e-3 … 1e3) and beyond its end."""
+
+
+def spin_point_set(pts: PointSet, e: float, mu: float) -> PointSet:
+    """The states of ``pts`` with (e, μ) and a rotational temperature Θ_r = ρ Θ, ρ cycling
+    through :data:`SPIN_RATIOS`; every seventh state Θ_r = 0.02 m²/s² whatever Θ (so
+    Θ = 0 with Θ_r > 0 is covered)."""
+    sub = pts.subset((pts.e == e) & (pts.mu == mu))
+    if len(sub) == 0:
+        raise ValueError(f"(e, mu) = ({e}, {mu}) is not in the point set")
+    k = np.arange(len(sub))
+    ratio = np.array(SPIN_RATIOS)[k % len(SPIN_RATIOS)]
+    sub.Theta_r = np.where(k % 7 == 3, 0.02, ratio * sub.T)
+    return sub
 
 
 def _phi_values(phic: float, delta: float, phi_min: float, reduced: bool) -> list[tuple[float, str]]:

@@ -79,14 +79,17 @@ def shear_weight(pts: PointSet, params: Parameters, shearCorrection: str) -> np.
 def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
                    conductivityCorrection: str = "none", submodels: bool = True,
                    torquato=(0.636, 0.49, 1e-3, 1e-6),
-                   shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT
-                   ) -> dict[str, Reference]:
-    """References of the plug-in's sub-models and of the RAS model's closures."""
+                   shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT,
+                   rotation=None) -> dict[str, Reference]:
+    """References of the plug-in's sub-models and of the RAS model's closures
+    (``rotation``: the table of shearCorrection shearRatioRoughSpheres, with the
+    states' Theta_r)."""
     out = _inputs(pts)
     p0, T, gd, e, mu, d, rho = pts.phi, pts.T, pts.gamma_dot, pts.e, pts.mu, pts.d, pts.rho_s
+    spin = {} if rotation is None else {"Theta_r": pts.Theta_r, "rotation": rotation}
     st = model.source_terms(p0, T, gd, e, mu, d, rho, params,
                             conductivityCorrection=conductivityCorrection,
-                            shearCorrection=shearCorrection)
+                            shearCorrection=shearCorrection, **spin)
     pe = st.phi_e
     a = params.alpha
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -126,6 +129,12 @@ def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
                         if shearCorrection != "none" else
                         _ref(np.ones_like(p0), tol=TOL_EXACT,
                              reason="shearCorrection none: w = 1 exactly (Table I)")),
+        # the rotational loss: on the scale of the dissipation (it changes sign)
+        "Gamma_r": (_ref(st.Gamma_r, cB * np.abs(st.Gamma) + np.abs(st.Gamma_r),
+                         source="shearRatioRoughSpheres, docs/model.md")
+                    if rotation is not None else
+                    _ref(np.zeros_like(p0), tol=TOL_EXACT,
+                         reason="no rotational temperature: Gamma_r = 0 exactly")),
     }
     out.update({c + k: v for k, v in q.items()})
     if submodels:

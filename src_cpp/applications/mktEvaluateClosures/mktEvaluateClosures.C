@@ -57,7 +57,9 @@ Description
         nuYield of the phase (columns ras.*; output ras.dat).
 
     The states (one per cell): alpha, Theta [m2/s2], gammaDot [1/s], e, mu,
-    d [m], rho [kg/m3], g0, g0prime. e and mu are per cell in the table but
+    d [m], rho [kg/m3], g0, g0prime and, optionally, Theta_r [m2/s2] (the
+    rotational temperature of shearCorrection shearRatioRoughSpheres; 0 if
+    absent). e and mu are per cell in the table but
     per model in OpenFOAM (a dimensionedScalar and a coefficient): the cells
     are grouped by (e, mu) and every group is evaluated with its own models.
 
@@ -460,6 +462,14 @@ int main(int argc, char *argv[])
     const scalarField rhoCol(readColumn(states, "rho", n));
     const scalarField g0Col(readColumn(states, "g0", n));
     const scalarField g0primeCol(readColumn(states, "g0prime", n));
+    // the rotational temperature [m2/s2] (optional: read by the closures with
+    // shearCorrection shearRatioRoughSpheres only; 0 if absent)
+    const scalarField ThetaR
+    (
+        states.found("Theta_r")
+      ? readColumn(states, "Theta_r", n)
+      : scalarField(n, Zero)
+    );
 
     tmp<volScalarField> talpha(makeField(mesh, "alpha", dimless, alpha));
     tmp<volScalarField> tTheta
@@ -494,6 +504,7 @@ int main(int argc, char *argv[])
     table.set("in.rho", all, rhoCol);
     table.set("in.g0", all, g0Col);
     table.set("in.g0prime", all, g0primeCol);
+    table.set("in.Theta_r", all, ThetaR);
 
     // The sets of sub-models to evaluate: a list of dictionaries, each the
     // equivalent of a kineticTheoryCoeffs dictionary (alphaMax,
@@ -651,7 +662,7 @@ int main(int argc, char *argv[])
                     "p", "pPrime", "tau_s", "tau_inertial", "tau",
                     "nuInertial", "nuYield", "lambda", "kappa", "deltaGamma",
                     "gammaCoeff", "Gamma", "Jvis", "eeff", "psi", "phic",
-                    "etas", "shearWeight"
+                    "etas", "shearWeight", "Gamma_r"
                 };
                 const label nq = sizeof(names)/sizeof(names[0]);
                 List<scalarField*> cols(nq);
@@ -667,7 +678,10 @@ int main(int argc, char *argv[])
                     // the entry point of the RAS model for a cell state
                     // (with the shearCorrection of ChialvoSundaresanCoeffs)
                     const Cell cell =
-                        evaluateCell(c, alpha[i], Theta[i], gammaDot[i], d);
+                        evaluateCell
+                        (
+                            c, alpha[i], Theta[i], gammaDot[i], d, ThetaR[i]
+                        );
                     const Static& s = cell.s;
                     const Local& l = cell.l;
                     const scalar v[] =
@@ -685,7 +699,8 @@ int main(int argc, char *argv[])
                         rho*l.GammaCoeff,
                         rho*l.GammaCoeff*std::max(Theta[i], 0.0),
                         rho*l.JvisByRho,
-                        c.eeff, c.psi, c.phic, c.etas, cell.w
+                        c.eeff, c.psi, c.phic, c.etas, cell.w,
+                        rho*l.GammaRByRho
                     };
                     for (label q = 0; q < nq; ++q)
                     {

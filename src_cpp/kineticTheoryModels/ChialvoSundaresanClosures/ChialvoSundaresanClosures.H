@@ -92,6 +92,7 @@ SourceFiles
 
 #include <cmath>
 #include <algorithm>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -116,7 +117,13 @@ static const double sqrtPi = std::sqrt(pi);
 enum class ShearCorrection
 {
     none,           //!< Table I as printed
-    shearRatio      //!< weighted by w(r), r = gammaDot d/sqrt(T/M)
+    shearRatio,     //!< weighted by w(r), r = gammaDot d/sqrt(T/M)
+
+    //- shearRatio whose unsheared part of the dissipation is the
+    //  two-temperature theory of rough spheres, with the rotational
+    //  temperature Theta_r transported (docs/model.md, "Unsheared states with
+    //  spin"; python/mkt/model.py source_terms)
+    shearRatioRoughSpheres
 };
 
 //- The default of shearCorrection: the ONE place where it is defined (the
@@ -171,6 +178,13 @@ struct Constants
     //- The shear correction (beyond the paper; docs/model.md)
     ShearCorrection shearCorrection = shearCorrectionDefault;
 
+    //- shearRatioRoughSpheres: a_T and a_R of the two-temperature theory on
+    //  the nodes rho = Theta_r/Theta (strictly increasing; keyword
+    //  rotationTable, from `mkt tables --rotation`); empty otherwise
+    std::vector<double> rotationRho;
+    std::vector<double> rotationAT;
+    std::vector<double> rotationAR;
+
     // Derived by derive()
 
         //- f(mu), Eq. (23)
@@ -185,6 +199,59 @@ struct Constants
         //- psi(e, mu), Eq. (32), exactly 1 for mu = 0
         double psi = 1;
 };
+
+
+// * * * * * * * * * * * * * * Rotation table * * * * * * * * * * * * * * * //
+
+//- a_T and a_R of the two-temperature theory at one rho = Theta_r/Theta
+struct RotationFactors
+{
+    double aT;
+    double aR;
+};
+
+//- Linear interpolation of a table in rho, the end node's value outside it:
+//  numpy.interp, in its operation order (python/mkt/rough_spheres.py
+//  RotationTable.factors)
+inline double interpTable
+(
+    const std::vector<double>& x,
+    const std::vector<double>& y,
+    double v,
+    std::size_t j
+)
+{
+    const double slope = (y[j + 1] - y[j])/(x[j + 1] - x[j]);
+    return slope*(v - x[j]) + y[j];
+}
+
+inline RotationFactors rotationFactors
+(
+    const std::vector<double>& rho,
+    const std::vector<double>& aT,
+    const std::vector<double>& aR,
+    double v
+)
+{
+    const std::size_t n = rho.size();
+    if (!(v > rho[0]))
+    {
+        return {aT[0], aR[0]};
+    }
+    if (!(v < rho[n - 1]))
+    {
+        return {aT[n - 1], aR[n - 1]};
+    }
+    // the node j with rho[j] <= v < rho[j + 1]
+    const std::size_t j =
+        std::size_t(std::upper_bound(rho.begin(), rho.end(), v) - rho.begin())
+      - 1;
+    if (v == rho[j])
+    {
+        return {aT[j], aR[j]};
+    }
+    return {interpTable(rho, aT, v, j), interpTable(rho, aR, v, j)};
+}
 
 
 // * * * * * * * * * * * * * * Modifications  * * * * * * * * * * * * * * * //
@@ -571,11 +638,17 @@ struct Local
 
     //- Jvis/rho_s = tau_inertial gammaDot/rho_s, Eq. (47)   [m^2/s^3]
     double JvisByRho;
+
+    //- Gamma_r/rho_s = K(e) a_R T^(3/2)/d, the rotational temperature's
+    //  loss (negative: gain) with shearCorrection shearRatioRoughSpheres;
+    //  0 otherwise   [m^2/s^3]
+    double GammaRByRho;
 };
 
 //- Evaluate the closures in the state (T, gammaDot) with diameter d, with
-//  gdChi the gammaDot d entering chi of Eq. (41) and w the weight of
-//  deltaGamma - 1 (gdChi = gammaDot d, w = 1: Table I)
+//  gdChi the gammaDot d entering chi of Eq. (41), w the weight of
+//  deltaGamma - 1 (gdChi = gammaDot d, w = 1: Table I) and Tr the rotational
+//  temperature (read with shearCorrection shearRatioRoughSpheres only)
 inline Local evaluateLocal
 (
     const Constants& c,
@@ -584,7 +657,8 @@ inline Local evaluateLocal
     double gammaDot,
     double d,
     double gdChi,
-    double w
+    double w,
+    double Tr = 0
 )
 {
     Local l;
@@ -624,6 +698,31 @@ inline Local evaluateLocal
     }
     l.GammaCoeff = (1.0/d)*s.Kp*l.deltaGamma*sqrtT;
     l.JvisByRho = l.tauInertialByRho*gammaDot;
+    l.GammaRByRho = 0;
+    if (c.shearCorrection == ShearCorrection::shearRatioRoughSpheres)
+    {
+        // Gamma = (rho_s/d) T^(3/2) [w K' deltaGamma_Eq51 + (1 - w) K(e) a_T]
+        // (the isotropic part's friction from Theta_r instead of eeff),
+        // exactly Table I where w = 1; in the operation order of
+        // python/mkt/model.py source_terms
+        const RotationFactors rf =
+            rotationFactors
+            (
+                c.rotationRho,
+                c.rotationAT,
+                c.rotationAR,
+                std::max(Tr, 0.0)/std::max(T, vSmall)
+            );
+        const double Ks =
+            (12.0/sqrtPi)*s.phi*s.phi*s.g0*(1.0 - c.e)*(1.0 + c.e);
+        if (w < 1)
+        {
+            const double Km =
+                s.Kp*l.deltaGamma - (1.0 - w)*(s.Kp - Ks*rf.aT);
+            l.GammaCoeff = (1.0/d)*Km*sqrtT;
+        }
+        l.GammaRByRho = (1.0/d)*Ks*rf.aR*T*sqrtT;
+    }
 
     return l;
 }
@@ -686,7 +785,7 @@ inline CellStatic evaluateCellStatic
     cs.w = 1.0;
     cs.gdChi = gdd;
 
-    if (c.shearCorrection == ShearCorrection::shearRatio)
+    if (c.shearCorrection != ShearCorrection::none)
     {
         // The steady-shear gammaDot d of the local (phi, T): sqrt(T/M), M of
         // Eq. (30) with the g0 of Eq. (31) (Table I's steady state); 0 where
@@ -737,22 +836,24 @@ struct Cell
     double w;
 };
 
-//- THE entry point for a cell state (phi raw, T, gammaDot, d): the
-//  (possibly blended) static state and the local closures, with the shear
-//  correction of c (Table I for shearCorrection none)
+//- THE entry point for a cell state (phi raw, T, gammaDot, d and, with
+//  shearCorrection shearRatioRoughSpheres, the rotational temperature Tr):
+//  the (possibly blended) static state and the local closures, with the
+//  shear correction of c (Table I for shearCorrection none)
 inline Cell evaluateCell
 (
     const Constants& c,
     double phiRaw,
     double T,
     double gammaDot,
-    double d
+    double d,
+    double Tr = 0
 )
 {
     const CellStatic cs = evaluateCellStatic(c, phiRaw, T, gammaDot, d);
     Cell cell;
     cell.s = cs.s;
-    cell.l = evaluateLocal(c, cs.s, T, gammaDot, d, cs.gdChi, cs.w);
+    cell.l = evaluateLocal(c, cs.s, T, gammaDot, d, cs.gdChi, cs.w, Tr);
     cell.w = cs.w;
     return cell;
 }

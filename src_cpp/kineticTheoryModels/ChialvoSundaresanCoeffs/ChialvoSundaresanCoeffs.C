@@ -66,7 +66,8 @@ const Foam::Enum
 Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::shearCorrectionNames
 ({
     {shearCorrectionType::none, "none"},
-    {shearCorrectionType::shearRatio, "shearRatio"}
+    {shearCorrectionType::shearRatio, "shearRatio"},
+    {shearCorrectionType::shearRatioRoughSpheres, "shearRatioRoughSpheres"}
 });
 
 
@@ -335,6 +336,119 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
     }
 
     ChialvoSundaresanClosures::derive(c);
+
+    c.rotationRho.clear();
+    c.rotationAT.clear();
+    c.rotationAR.clear();
+    if
+    (
+        c.shearCorrection
+     == ChialvoSundaresanClosures::ShearCorrection::shearRatioRoughSpheres
+    )
+    {
+        readRotationTable(dict);
+    }
+}
+
+
+void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::readRotationTable
+(
+    const dictionary& dict
+)
+{
+    // The two-temperature factors a_T(rho), a_R(rho) of the particles' e and
+    // mu (python/mkt/rough_spheres.py; written by `mkt tables --rotation`)
+    ChialvoSundaresanClosures::Constants& c = constants_;
+    if (!dict.isDict("rotationTable"))
+    {
+        mkt::fatalKeyword
+        (
+            dict,
+            "rotationTable",
+            "shearCorrection shearRatioRoughSpheres needs the sub-dictionary"
+            " rotationTable { e; mu; rho (...); aT (...); aR (...); } of the"
+            " particles' e and mu (write it with `mkt tables --rotation`)"
+        );
+    }
+    const dictionary& t = dict.subDict("rotationTable");
+    for (const word k : {"e", "mu"})
+    {
+        const scalar v =
+            mkt::getScalar(t, k, mkt::range::atLeast(0), "rotationTable's");
+        const scalar model = (k == "e") ? c.e : c.mu;
+        if (v != model)
+        {
+            mkt::fatalKeyword
+            (
+                t,
+                k,
+                "rotationTable " + k + " = " + mkt::toString(v)
+              + " differs from the model's " + k + " = "
+              + mkt::toString(model)
+              + ": the table is for one particle pair (write it for this"
+                " one with `mkt tables --rotation`)"
+            );
+        }
+    }
+    const scalarList none;
+    const scalarList rho
+    (
+        mkt::getListOrDefault(t, "rho", none, mkt::range::above(0), "node")
+    );
+    const scalarList aT
+    (
+        mkt::getListOrDefault
+        (
+            t, "aT", none, mkt::range(-GREAT, false, GREAT, false), "a_T"
+        )
+    );
+    const scalarList aR
+    (
+        mkt::getListOrDefault
+        (
+            t, "aR", none, mkt::range(-GREAT, false, GREAT, false), "a_R"
+        )
+    );
+    if (rho.size() < 2)
+    {
+        mkt::fatalKeyword
+        (
+            t,
+            "rho",
+            "rho has " + std::to_string(rho.size())
+          + " nodes: the rotation table needs at least 2"
+        );
+    }
+    for (const word k : {"aT", "aR"})
+    {
+        const label m = (k == "aT") ? aT.size() : aR.size();
+        if (m != rho.size())
+        {
+            mkt::fatalKeyword
+            (
+                t,
+                k,
+                k + " has " + std::to_string(m) + " values but rho has "
+              + std::to_string(rho.size()) + ": equal lengths required"
+            );
+        }
+    }
+    for (label i = 1; i < rho.size(); ++i)
+    {
+        if (!(rho[i] > rho[i - 1]))
+        {
+            mkt::fatalKeyword
+            (
+                t,
+                "rho",
+                "rho must be strictly increasing (node " + std::to_string(i)
+              + " = " + mkt::toString(rho[i]) + ")"
+            );
+        }
+    }
+    c.rotationRho.assign(rho.begin(), rho.end());
+    c.rotationAT.assign(aT.begin(), aT.end());
+    c.rotationAR.assign(aR.begin(), aR.end());
 }
 
 
@@ -407,8 +521,13 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::write
         << ", muExtrapolation " << muExtrapolationNames[muExtrapolation_]
         << nl
         << "    shearCorrection "
-        << shearCorrectionNames[c.shearCorrection]
-        << endl;
+        << shearCorrectionNames[c.shearCorrection];
+    if (!c.rotationRho.empty())
+    {
+        os  << " (rotationTable: " << c.rotationRho.size() << " nodes, rho "
+            << c.rotationRho.front() << " to " << c.rotationRho.back() << ")";
+    }
+    os  << endl;
 }
 
 

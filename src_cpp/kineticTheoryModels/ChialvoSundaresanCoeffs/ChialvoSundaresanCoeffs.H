@@ -53,7 +53,8 @@ Description
         phiMin       | floor of phi, (0, 0.01]              | no | 1e-6
         gammaDotMin  | floor of gammaDot in nuYield [1/s]   | no | 1e-6
         muExtrapolation | error | clamp                     | no | error
-        shearCorrection | none | shearRatio (beyond the paper) | no | none
+        shearCorrection | none, shearRatio, shearRatioRoughSpheres (beyond the paper) | no | shearRatio
+        rotationTable | { e; mu; rho (...); aT (...); aR (...); } | with shearRatioRoughSpheres |
     \endtable
     (*) inside stock kineticTheory, e is read from kineticTheoryCoeffs.
 
@@ -64,6 +65,12 @@ Description
     shear ratio r = gammaDot d/sqrt(T/M), exactly Table I wherever r >= 1.
     Its default is ChialvoSundaresanClosures::shearCorrectionDefault
     (ChialvoSundaresanClosures.H), the one place where it is defined.
+    shearRatioRoughSpheres (docs/model.md, "Unsheared states with spin") is
+    shearRatio with the isotropic part of the dissipation from the
+    two-temperature theory of rough spheres, a_T(Theta_r/Theta) with the
+    real e, and a transported rotational temperature Theta_r; it reads the
+    factors a_T, a_R of the particles' e and mu from rotationTable (written
+    by `mkt tables --rotation`; its e and mu must equal the model's).
 
     Between the nodes of Table II, phic(mu) and etas(mu) are interpolated
     linearly in mu (the rule of docs/model.md and of python/mkt/params.py).
@@ -162,6 +169,10 @@ private:
             const scalar xi
         );
 
+        //- Read the rotationTable sub-dictionary into the constants
+        //  (shearCorrection shearRatioRoughSpheres)
+        void readRotationTable(const dictionary& dict);
+
 
 public:
 
@@ -218,6 +229,15 @@ public:
                 constants_.deltaLambdaTau
               ? conductivityCorrectionType::deltaTau
               : conductivityCorrectionType::none;
+        }
+
+        //- Whether the model carries the rotational temperature Theta_r
+        //  (shearCorrection shearRatioRoughSpheres)
+        bool rotation() const
+        {
+            return
+                constants_.shearCorrection
+             == shearCorrectionType::shearRatioRoughSpheres;
         }
 
         //- The shear correction (keyword shearCorrection)

@@ -347,6 +347,9 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
     const volScalarField& Theta = Theta_;
     const volScalarField& gammaDot = gammaDot_;
     const volScalarField& rho = rho_;
+    // Theta_r: read by the closures with shearRatioRoughSpheres only (Theta
+    // stands in, unread, otherwise)
+    const volScalarField& Tr = Theta_r_.valid() ? Theta_r_() : Theta_;
 
     tmp<volScalarField> tnuI
     (
@@ -364,15 +367,15 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
         [&c]
         (
             const scalar a, const scalar wi, const scalar T, const scalar gd,
-            const scalar d, const scalar rhoi,
+            const scalar d, const scalar rhoi, const scalar Tri,
             scalar& nuI, scalar& lambda, scalar& kappa, scalar& g0,
             scalar& chi, scalar& ps, scalar& Gamma, scalar& Jvis,
-            scalar& nuYield, scalar& psC, scalar& GammaC
+            scalar& nuYield, scalar& psC, scalar& GammaC, scalar& GammaR
         )
         {
             // The one entry point for a cell state (Table I, or with the
             // shear correction of the constants)
-            const Cell cell = evaluateCell(c, a, T, gd, d);
+            const Cell cell = evaluateCell(c, a, T, gd, d, Tri);
             const Static& s = cell.s;
             const Local& l = cell.l;
 
@@ -389,10 +392,11 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
             nuYield = wi*l.nuYield;
             psC = wi*rhoi*s.H;
             GammaC = wi*rhoi*l.GammaCoeff;
+            GammaR = wi*rhoi*l.GammaRByRho;
         },
-        alpha, w, Theta, gammaDot, da, rho,
+        alpha, w, Theta, gammaDot, da, rho, Tr,
         tnuI.ref(), lambda_, kappa_, gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_,
-        psCoeff, gammaCoeff
+        psCoeff, gammaCoeff, GammaR_
     );
 
     return tnuI;
@@ -541,8 +545,41 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
         diagIO("phasePressureForce", phase, U.mesh(), writeDiagnostics_),
         U.mesh(),
         dimensionedVector(dimPressure/dimLength, Zero)
+    ),
+
+    Theta_r_(nullptr),
+
+    GammaR_
+    (
+        diagIO("Gamma_r", phase, U.mesh(), writeDiagnostics_),
+        U.mesh(),
+        dimensionedScalar(dimPressure/dimTime, Zero)
     )
 {
+    if (coeffs_.rotation())
+    {
+        // shearCorrection shearRatioRoughSpheres: the rotational temperature
+        // is a field of the case, read and written like Theta
+        Theta_r_.reset
+        (
+            new volScalarField
+            (
+                IOobject
+                (
+                    IOobject::groupName("Theta_r", phase.name()),
+                    U.time().timeName(),
+                    U.mesh(),
+                    IOobject::MUST_READ,
+                    IOobject::AUTO_WRITE
+                ),
+                U.mesh()
+            )
+        );
+        Info<< "    transporting the rotational temperature "
+            << Theta_r_().name() << " (shearCorrection shearRatioRoughSpheres)"
+            << endl;
+    }
+
     {
         // The frictional stress model (none unless selected); the selection
         // of frictionalStressModel::New, with a default
@@ -959,6 +996,47 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
 }
 
 
+void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
+(
+    const volScalarField& alpha,
+    const dimensionedScalar& ThetaSmall
+)
+{
+    // (3/2) [d(alpha rho Theta_r)/dt + div(alphaRhoPhi Theta_r)
+    //        - (continuity) Theta_r] = -Gamma_r
+    // (docs/model.md, "Unsheared states with spin"; no production by the
+    // mean flow and no conduction of spin). A loss (Gamma_r > 0) is implicit,
+    // Gamma_r Theta_r^(n+1)/(Theta_r^n + ThetaSmall); a gain explicit.
+    // python/mkt/validation/foam_cooling.py replicates this step.
+    volScalarField& Tr = Theta_r_.ref();
+    const volScalarField& rho = rho_;
+    const surfaceScalarField& alphaRhoPhi = alphaRhoPhi_;
+    const dimensionedScalar zero(GammaR_.dimensions(), Zero);
+    const volScalarField lossCoeff(max(GammaR_, zero)/(Tr + ThetaSmall));
+    const volScalarField gain(min(GammaR_, zero));
+
+    fv::options& fvOptions(fv::options::New(mesh_));
+    fvScalarMatrix TrEqn
+    (
+        1.5*
+        (
+            fvm::ddt(alpha, rho, Tr)
+          + fvm::div(alphaRhoPhi, Tr)
+          - fvc::Sp(fvc::ddt(alpha, rho) + fvc::div(alphaRhoPhi), Tr)
+        )
+     ==
+        fvm::Sp(-lossCoeff, Tr)
+      - gain
+      + fvOptions(alpha, rho, Tr)
+    );
+    TrEqn.relax();
+    fvOptions.constrain(TrEqn);
+    TrEqn.solve();
+    fvOptions.correct(Tr);
+    Tr.max(0);
+}
+
+
 void Foam::RASModels::ChialvoSundaresanModel::correct()
 {
     // Local references
@@ -1063,6 +1141,12 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         fvOptions.constrain(ThetaEqn);
         ThetaEqn.solve();
         fvOptions.correct(Theta_);
+
+        // Theta_r with the Gamma_r of the closures at the old Theta, Theta_r
+        if (Theta_r_.valid())
+        {
+            solveThetaR(alpha, ThetaSmall);
+        }
     }
     else
     {

@@ -243,6 +243,16 @@ class ChialvoSundaresanModel
             //  (with writeDiagnostics, every correct(), for momentum budgets)
             volVectorField phasePressureForce_;
 
+            //- The rotational temperature Theta_r [m^2/s^2], transported
+            //  with shearCorrection shearRatioRoughSpheres only (field
+            //  Theta_r.<phase>, read and written; docs/model.md "Unsheared
+            //  states with spin")
+            autoPtr<volScalarField> Theta_r_;
+
+            //- Theta_r's loss rate Gamma_r [W/m^3] (negative: gain from
+            //  Theta), 0 without the option (diagnostic Gamma_r.<phase>)
+            volScalarField GammaR_;
+
 
     // Private Member Functions
 
@@ -273,10 +283,10 @@ class ChialvoSundaresanModel
         //- The shear rate field from D = symm(grad(U))
         void calcGammaDot(const volSymmTensorField& D);
 
-        //- Evaluate the closures at the current Theta: sets lambda_, kappa_,
-        //  gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_, psCoeff = rho_s H and
-        //  gammaCoeff = Gamma/Theta (cells and patch faces), and returns
-        //  nuInertial
+        //- Evaluate the closures at the current Theta (and Theta_r): sets
+        //  lambda_, kappa_, gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_, GammaR_,
+        //  psCoeff = rho_s H and gammaCoeff = Gamma/Theta (cells and patch
+        //  faces), and returns nuInertial
         tmp<volScalarField> evaluateClosures
         (
             const volScalarField& alpha,
@@ -284,6 +294,14 @@ class ChialvoSundaresanModel
             const volScalarField& da,
             volScalarField& psCoeff,
             volScalarField& gammaCoeff
+        );
+
+        //- Solve the Theta_r equation (shearCorrection
+        //  shearRatioRoughSpheres) with the Gamma_r of the closures
+        void solveThetaR
+        (
+            const volScalarField& alpha,
+            const dimensionedScalar& ThetaSmall
         );
 
         void correctNut()

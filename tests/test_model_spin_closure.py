@@ -1,0 +1,146 @@
+"""shearCorrection shearRatioRoughSpheres (beyond the paper, NumPy only so far;
+docs/model.md "Unsheared states with spin").
+
+Independent truths: Table I itself in steady simple shear (where the option must change
+nothing, for any rotational temperature), Garzó–Dufty's dissipation with the real e and
+Torquato's g0 written out here times the two-temperature factors a_T, a_R of
+:mod:`mkt.rough_spheres` in an unsheared gas, the smooth-sphere limit (μ = 0: the option
+is shearRatio), and the two-temperature theory's own ODE (a second implementation of the
+cooling the closure's source terms give).
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from mkt import model
+from mkt.params import DEFAULT
+from mkt.rough_spheres import FrictionalGas, gas, rotation_table
+from mkt.validation import cooling
+
+SPIN = "shearRatioRoughSpheres"
+SQRT_PI = np.sqrt(np.pi)
+
+
+def _spin(phi, T, gd, e, mu, d, rho, Theta_r):
+    return model.source_terms(phi, T, gd, e, mu, d, rho, shearCorrection=SPIN,
+                              Theta_r=Theta_r, rotation=rotation_table(e, mu))
+
+
+@pytest.mark.parametrize("mu", [0.0, 0.1, 0.5, 1.0])
+@pytest.mark.parametrize("e", [0.6, 0.7, 0.9, 0.99])
+def test_steady_shear_is_table_I_whatever_the_spin(e, mu):
+    """r = 1: every closure equals Table I exactly, at any Θ_r/Θ (0 to 30)."""
+    phi = np.linspace(0.01, DEFAULT.phic(mu) - 0.02, 40)
+    gd, d = 3.0, 2e-3
+    T = model.steady_shear(phi, e, mu).T_star * (gd * d) ** 2
+    a = model.source_terms(phi, T, gd, e, mu, d, 2500.0, shearCorrection="none")
+    for ratio in (0.0, 0.37, 1.0, 4.2, 30.0):
+        b = _spin(phi, T, gd, e, mu, d, 2500.0, ratio * T)
+        for name, va in a.as_dict().items():
+            if name != "Gamma_r":
+                np.testing.assert_allclose(getattr(b, name), va, rtol=1e-12, atol=0,
+                                           err_msg=f"{name} at Theta_r/T = {ratio}")
+    ss = model.steady_shear(phi, e, mu, gamma_dot=gd, d=d, shearCorrection=SPIN)
+    np.testing.assert_array_equal(ss.T, model.steady_shear(phi, e, mu, gamma_dot=gd, d=d,
+                                                           shearCorrection="none").T)
+
+
+def _gd_torquato(phi, T, e, mu, d, rho):
+    """(ρs/d) K(e) T^(3/2) with Torquato's g0 (φf = 0.49, φc(μ)) and the real e."""
+    phic = DEFAULT.phic(mu)
+    gcs = lambda x: (1 - x / 2) / (1 - x) ** 3   # noqa: E731  Carnahan–Starling
+    g = np.where(phi <= 0.49, gcs(phi), gcs(0.49) * (phic - 0.49) / (phic - phi))
+    return (rho / d) * (12 / SQRT_PI) * phi ** 2 * g * (1 - e ** 2) * T ** 1.5
+
+
+@pytest.mark.parametrize("mu", [0.1, 0.5])
+@pytest.mark.parametrize("e", [0.7, 0.9])
+def test_unsheared_gas_is_the_two_temperature_theory(e, mu):
+    phi = np.array([0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55])
+    T, d, rho = 0.04, 1e-3, 2500.0
+    g = gas(e, mu)
+    for ratio in (0.2, 0.9, 3.0):
+        s = _spin(phi, T, 0.0, e, mu, d, rho, ratio * T)
+        aT, aR = g.factors(ratio)          # the quadrature itself, not the table
+        ref = _gd_torquato(phi, T, e, mu, d, rho)
+        # the table is linear in ρ between nodes 6 % apart: 1e-3 of the factor (a_T
+        # crosses zero near ρ = 3 at e = 0.9, μ = 0.5, so not relative to it)
+        np.testing.assert_allclose(s.Gamma / ref, aT[0], rtol=1e-3, atol=1e-3)
+        np.testing.assert_allclose(s.Gamma_r / ref, aR[0], rtol=1e-3, atol=1e-3)
+        # negative control: shearRatio (eeff, δΓ = 1) is a different dissipation here
+        sr = model.source_terms(phi, T, 0.0, e, mu, d, rho, shearCorrection="shearRatio")
+        assert np.min(np.abs(sr.Gamma / s.Gamma - 1)) > 0.02
+    # and everything but the dissipation is shearRatio's
+    sr = model.source_terms(phi, T, 0.0, e, mu, d, rho, shearCorrection="shearRatio")
+    for name in ("p", "pPrime", "tau", "kappa", "g0", "chi", "nuYield"):
+        np.testing.assert_array_equal(getattr(s, name), getattr(sr, name), err_msg=name)
+
+
+def test_smooth_spheres_are_shear_ratio():
+    """μ = 0: a_T = 1 and a_R = 0 exactly, eeff = e, so the option is shearRatio at every
+    shear ratio, and spin is neither lost nor gained."""
+    phi, e, mu, d = 0.3, 0.8, 0.0, 1e-3
+    T = 0.02
+    gd = np.array([0.0, 1.0, 10.0, 100.0, 1e4])
+    s = _spin(phi, T, gd, e, mu, d, 2500.0, 0.7 * T)
+    sr = model.source_terms(phi, T, gd, e, mu, d, 2500.0, shearCorrection="shearRatio")
+    np.testing.assert_allclose(s.Gamma, sr.Gamma, rtol=1e-14)
+    np.testing.assert_array_equal(s.Gamma_r, 0.0)
+
+
+def test_partially_sheared_dissipation_is_between_the_limits():
+    phi, e, mu, d = 0.3, 0.8, 0.3, 1e-3
+    ss = model.steady_shear(phi, e, mu)
+    T = ss.T_star * (1.0 * d) ** 2
+    gd_ss = np.sqrt(T / ss.T_star) / d
+    r = np.array([0.0, 0.25, 0.5, 0.75, 0.999999, 1.0, 2.0])
+    s = _spin(phi, T, r * gd_ss, e, mu, d, 2500.0, 1.0 * T)
+    lo, hi = s.Gamma[0], s.Gamma[5]
+    assert np.all((s.Gamma[1:5] - lo) * (s.Gamma[1:5] - hi) <= 0)   # between the limits
+    np.testing.assert_allclose(s.Gamma[4], s.Gamma[5], rtol=1e-9)    # continuous at r = 1
+
+
+def test_closure_cooling_is_the_two_temperature_ode():
+    """The closure's cooling through source_terms (cooling.closure_cooling) against the
+    two-temperature theory's own integration (FrictionalGas.cooling) with Torquato's GD
+    rate: the same equations, integrated by two codes."""
+    e, mu, rho0, win = 0.7, 0.1, 1.0, ((1.2, 3.5),)
+    for phi in (0.1, 0.5):
+        s, r0, r1 = cooling.closure_cooling(phi, e, mu, rho0, win)[0]
+        s_gd = float(_gd_torquato(phi, 1.0, e, mu, 1.0, 1.0)) / (3 * phi)
+        s2, q0, q1 = gas(e, mu).cooling(rho0, win[0], s_gd)
+        assert s == pytest.approx(s2, rel=2e-5) and r1 == pytest.approx(q1, rel=2e-5)
+        assert r0 == pytest.approx(q0, rel=2e-5)
+    # negative control: with the Carnahan–Starling rate (what roughSpheres uses) φ = 0.5
+    # cools measurably slower than the closure (Torquato's g0 is larger above φf)
+    s_cs = cooling.s_star("GD", 0.5, e, mu)
+    assert gas(e, mu).cooling(rho0, win[0], s_cs)[0] < 0.98 * s
+
+
+def test_bad_input_is_refused_by_name():
+    tab = rotation_table(0.9, 0.5)
+    args = (0.3, 1.0, 0.0, 0.9, 0.5, 1e-3, 2500.0)
+    with pytest.raises(ValueError, match="Theta_r is required"):
+        model.source_terms(*args, shearCorrection=SPIN, rotation=tab)
+    with pytest.raises(ValueError, match="rotation = None must be"):
+        model.source_terms(*args, shearCorrection=SPIN, Theta_r=1.0)
+    with pytest.raises(ValueError, match="Theta_r"):
+        model.source_terms(*args, shearCorrection=SPIN, Theta_r=-1.0, rotation=tab)
+    with pytest.raises(ValueError, match="mu = 0.3 differs from the rotation table's mu = 0.5"):
+        model.source_terms(0.3, 1.0, 0.0, 0.9, 0.3, 1e-3, 2500.0, shearCorrection=SPIN,
+                           Theta_r=1.0, rotation=tab)
+    with pytest.raises(ValueError, match="e = 0.7 differs"):
+        model.source_terms(0.3, 1.0, 0.0, 0.7, 0.5, 1e-3, 2500.0, shearCorrection=SPIN,
+                           Theta_r=1.0, rotation=tab)
+    with pytest.raises(ValueError, match="rho = T_r/T must be finite"):
+        tab.factors(-1.0)
+    # the C++ library does not have the value yet: the C++ verification refuses it
+    from mkt.verify.steady import verify_steady_shear
+    with pytest.raises(ValueError, match="shearCorrection = 'shearRatioRoughSpheres' must "
+                                         "be one of none, shearRatio"):
+        verify_steady_shear(shearCorrection=SPIN)
+    # the table is the two-temperature theory's own (ODE and closure read the same one)
+    g = gas(0.9, 0.5)
+    np.testing.assert_array_equal(tab.a_T, g._table[1])
+    assert isinstance(g, FrictionalGas)
