@@ -25,11 +25,11 @@ spin") carries the rotational temperature Θ_r, started at Θ_r0 = RHO0_SPIN Θ0
 step in the RAS model (ChialvoSundaresanModel::solveThetaR) is, with Gamma_r of the
 closures at (Θ^n, Θ_r^n),
 
-    1.5 φ ρs (Θ_r^{n+1} − Θ_r^n)/Δt = −L Θ_r^{n+1} − min(Gamma_r, 0),
+    1.5 φ ρs (Θ_r^{n+1} − Θ_r^n)/Δt = −(L + 10 K) Θ_r^{n+1} − min(Gamma_r, 0),
     L = max(Gamma_r, 0)/(Θ_r^n + 1e-6)
 
-(a loss implicit, a gain explicit), and Θ's gammaCoeff takes Θ_r^n; the discrete map
-:func:`discrete_ode` replicates both.
+(a loss implicit, a gain explicit; 10 K the gas damping of spin, docs/model.md), and
+Θ's gammaCoeff takes Θ_r^n; the discrete map :func:`discrete_ode` replicates both.
 
 Drag-only relaxation: e = 1, μ = 0 (no dissipation in either model) and μg = 1e-3 Pa s:
 Θ = Θ0 exp(−2 K t/(φ ρs)) = Θ0 exp(−36 μg t/(ρs d²)), the same for every φ.
@@ -132,7 +132,8 @@ def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: 
         th = th / (1.0 + dt * (gc + 3.0 * K) / c)
         if name == SPIN:
             loss = np.maximum(gr, 0.0) / (tr + THETA_SMALL)
-            tr = np.maximum((tr - dt * np.minimum(gr, 0.0) / c) / (1.0 + dt * loss / c), 0.0)
+            tr = np.maximum((tr - dt * np.minimum(gr, 0.0) / c)
+                            / (1.0 + dt * (loss + 10.0 * K) / c), 0.0)
         out[k + 1] = tr if rotational else th
     return out
 

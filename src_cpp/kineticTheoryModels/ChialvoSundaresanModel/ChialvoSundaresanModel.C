@@ -999,14 +999,20 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
 void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
 (
     const volScalarField& alpha,
-    const dimensionedScalar& ThetaSmall
+    const dimensionedScalar& ThetaSmall,
+    const volScalarField& beta
 )
 {
     // (3/2) [d(alpha rho Theta_r)/dt + div(alphaRhoPhi Theta_r)
-    //        - (continuity) Theta_r] = -Gamma_r
+    //        - (continuity) Theta_r] = -Gamma_r - 10 beta Theta_r
     // (docs/model.md, "Unsheared states with spin"; no production by the
     // mean flow and no conduction of spin). A loss (Gamma_r > 0) is implicit,
-    // Gamma_r Theta_r^(n+1)/(Theta_r^n + ThetaSmall); a gain explicit.
+    // Gamma_r Theta_r^(n+1)/(Theta_r^n + ThetaSmall); a gain explicit. The gas
+    // damps spin as it damps Theta (J1 = 3 beta): the Stokes torque
+    // pi mu_g d^3 omega on a solid sphere takes 10 beta Theta_r per unit
+    // volume for the Stokes drag coefficient beta = 18 mu_g alpha/d^2, used
+    // here with the case's beta (and it keeps the matrix diagonal positive
+    // where alpha -> 0, as J1 does for Theta).
     // python/mkt/validation/foam_cooling.py replicates this step.
     volScalarField& Tr = Theta_r_.ref();
     const volScalarField& rho = rho_;
@@ -1015,17 +1021,25 @@ void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
     const volScalarField lossCoeff(max(GammaR_, zero)/(Tr + ThetaSmall));
     const volScalarField gain(min(GammaR_, zero));
 
+    // convected with Theta's scheme (no new fvSchemes entry); its solver is
+    // the fvSolution entry matching Theta_r.<phase> (the tutorials' "Theta.*")
+    const word divScheme
+    (
+        "div(" + alphaRhoPhi.name() + ',' + Theta_.name() + ')'
+    );
+
     fv::options& fvOptions(fv::options::New(mesh_));
     fvScalarMatrix TrEqn
     (
         1.5*
         (
             fvm::ddt(alpha, rho, Tr)
-          + fvm::div(alphaRhoPhi, Tr)
+          + fvm::div(alphaRhoPhi, Tr, divScheme)
           - fvc::Sp(fvc::ddt(alpha, rho) + fvc::div(alphaRhoPhi), Tr)
         )
      ==
         fvm::Sp(-lossCoeff, Tr)
+      + fvm::Sp(-10.0*beta, Tr)
       - gain
       + fvOptions(alpha, rho, Tr)
     );
@@ -1145,7 +1159,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         // Theta_r with the Gamma_r of the closures at the old Theta, Theta_r
         if (Theta_r_.valid())
         {
-            solveThetaR(alpha, ThetaSmall);
+            solveThetaR(alpha, ThetaSmall, beta);
         }
     }
     else

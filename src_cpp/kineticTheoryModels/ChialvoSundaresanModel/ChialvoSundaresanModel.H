@@ -297,11 +297,13 @@ class ChialvoSundaresanModel
         );
 
         //- Solve the Theta_r equation (shearCorrection
-        //  shearRatioRoughSpheres) with the Gamma_r of the closures
+        //  shearRatioRoughSpheres) with the Gamma_r of the closures and the
+        //  drag coefficient beta (gas damping of spin)
         void solveThetaR
         (
             const volScalarField& alpha,
-            const dimensionedScalar& ThetaSmall
+            const dimensionedScalar& ThetaSmall,
+            const volScalarField& beta
         );
 
         void correctNut()
