@@ -43,7 +43,7 @@ def test_closures_with_shear_ratio_agree_with_numpy(family, tmp_path):
     res, _ = cmp.compare(cpp, ref)
     table = cmp.format_table(family, res, pts.tag, pts.phi)
     assert all(r.passed for r in res), table
-    assert len(res) == 32                       # every closure and the weight
+    assert len(res) == 33                       # every closure, the weight and Gamma_r (0)
     assert max(r.max_err for r in res) <= 1e-13, table
 
     # the states cover r < 1, r = 1 (steady shear), r > 1, gammaDot = 0 and T = 0
@@ -95,7 +95,8 @@ def test_bad_shear_correction_is_refused_naming_the_keyword(family, tmp_path):
     msg = proc.stdout[proc.stdout.find("FOAM FATAL IO ERROR"):]
     assert "FOAM FATAL IO ERROR" in msg, proc.stdout[-2000:]
     assert "keyword 'shearCorrection'" in msg and "turbulenceProperties.particles" in msg, msg
-    assert "shearCorrection tableI is not one of (none shearRatio)" in msg, msg
+    assert ("shearCorrection tableI is not one of (none shearRatio shearRatioRoughSpheres)"
+            in msg), msg
     # control: the same case with a valid value runs
     g_ok = ras.Group(0.9, 0.3, "none", False, "shearRatio")
     ok = tmp_path / "ok"

@@ -55,7 +55,7 @@ def test_steady_shear_function_with_shear_ratio_is_table_I(mu):
         model.steady_shear(0.3, 0.9, 0.5, shearCorrection="TableI")
 
 
-@pytest.mark.parametrize("shearCorrection", model.SHEAR_CORRECTIONS)
+@pytest.mark.parametrize("shearCorrection", ["none", "shearRatio"])   # spin: test_model_spin_closure
 @pytest.mark.parametrize("mu", [0.0, 0.1, 0.5, 1.0])
 def test_steady_state_of_the_source_terms_is_unique(mu, shearCorrection):
     """The fixed point Jvis = Γ of the dynamic source terms at given φ, γ̇ is unique over

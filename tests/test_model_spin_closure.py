@@ -1,5 +1,6 @@
-"""shearCorrection shearRatioRoughSpheres (beyond the paper, NumPy only so far;
-docs/model.md "Unsheared states with spin").
+"""shearCorrection shearRatioRoughSpheres (beyond the paper; docs/model.md "Unsheared
+states with spin"), the NumPy reference (the C++ library against it: tests/test_verify.py,
+tests/test_validation_cooling.py, tests/test_cpp_spin_bed.py).
 
 Independent truths: Table I itself in steady simple shear (where the option must change
 nothing, for any rotational temperature), Garzó–Dufty's dissipation with the real e and
@@ -135,12 +136,31 @@ def test_bad_input_is_refused_by_name():
                            Theta_r=1.0, rotation=tab)
     with pytest.raises(ValueError, match="rho = T_r/T must be finite"):
         tab.factors(-1.0)
-    # the C++ library does not have the value yet: the C++ verification refuses it
+    # the steady-shear check through the RAS model does not take it (a table per (e, μ)
+    # and a Theta_r field; its closures are checked point by point instead)
     from mkt.verify.steady import verify_steady_shear
     with pytest.raises(ValueError, match="shearCorrection = 'shearRatioRoughSpheres' must "
-                                         "be one of none, shearRatio"):
+                                         "be one of none, shearRatio in the steady-shear"):
         verify_steady_shear(shearCorrection=SPIN)
     # the table is the two-temperature theory's own (ODE and closure read the same one)
     g = gas(0.9, 0.5)
     np.testing.assert_array_equal(tab.a_T, g._table[1])
     assert isinstance(g, FrictionalGas)
+
+
+@pytest.mark.parametrize("ratio", [0.3, 1.0, 3.0])
+@pytest.mark.parametrize("mu", [0.1, 0.5])
+def test_steady_state_of_the_source_terms_is_unique(mu, ratio):
+    """As for shearRatio (tests/test_model_shear_correction.py): at given φ, γ̇ and a
+    fixed Θ_r/Θ the fixed point Jvis = Γ is unique over T/T_ss in [1e-2, 1e2] and is
+    Table I's steady state (the option adds no second steady shear state)."""
+    gd, d = 100.0, 1e-3
+    x = np.logspace(-2, 2, 2000) * 1.000731          # never exactly T_ss
+    for e in (0.7, 0.9):
+        for phi in np.linspace(0.01, DEFAULT.phic(mu) - 0.02, 15):
+            Tss = model.steady_shear(phi, e, mu, gamma_dot=gd, d=d).T
+            st = _spin(phi, Tss * x, gd, e, mu, d, 2500.0, ratio * Tss * x)
+            f = st.Jvis - st.Gamma
+            cross = np.nonzero(np.sign(f[1:]) != np.sign(f[:-1]))[0]
+            assert len(cross) == 1, (e, phi, len(cross))
+            assert x[cross[0]] < 1.0 < x[cross[0] + 1], (e, phi)

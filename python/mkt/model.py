@@ -45,7 +45,7 @@ __all__ = [
     "f", "eeff", "K_prime", "psi", "M", "M_dense", "beta", "I", "I_prime", "chi", "B",
     "eta", "delta_tau", "delta_Gamma", "kappa_star", "kappa", "lambda_bulk",
     "SteadyShear", "steady_shear", "SourceTerms", "source_terms",
-    "SHEAR_CORRECTIONS", "SHEAR_CORRECTIONS_NUMPY", "SHEAR_CORRECTION_DEFAULT",
+    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT",
     "shear_ratio", "shear_ratio_weight",
 ]
 
@@ -479,15 +479,10 @@ def delta_Gamma(phi: ArrayLike, H: ArrayLike, B: ArrayLike, Kprime_M: ArrayLike)
 # beyond the paper: unsheared states (shearCorrection shearRatio, docs/model.md)
 # =============================================================================
 
-SHEAR_CORRECTIONS = ("none", "shearRatio")
-"""Values of ``shearCorrection`` in both implementations (C++ and NumPy): Table I as
-printed, or weighted by the shear ratio."""
-
-SHEAR_CORRECTIONS_NUMPY = ("shearRatioRoughSpheres",)
-"""Values the NumPy reference has ahead of the C++ library (which refuses them, like any
-unknown value): ``shearRatioRoughSpheres``, shearRatio whose unsheared limit is the
-two-temperature theory of rough spheres, with a transported rotational temperature
-Θ_r (docs/model.md, "Unsheared states with spin")."""
+SHEAR_CORRECTIONS = ("none", "shearRatio", "shearRatioRoughSpheres")
+"""Values of ``shearCorrection`` (C++ and NumPy): Table I as printed; weighted by the
+shear ratio; and that with the unsheared dissipation of rough spheres at a transported
+rotational temperature Θ_r (docs/model.md, "Unsheared states with spin")."""
 
 ShearCorrection = Literal["none", "shearRatio", "shearRatioRoughSpheres"]
 
@@ -499,10 +494,9 @@ supports (docs/validation.md). ``"none"`` is the paper as printed."""
 
 
 def _check_shear_correction(shearCorrection: str) -> None:
-    valid = SHEAR_CORRECTIONS + SHEAR_CORRECTIONS_NUMPY
-    if shearCorrection not in valid:
+    if shearCorrection not in SHEAR_CORRECTIONS:
         raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
-                         f"{', '.join(valid)}")
+                         f"{', '.join(SHEAR_CORRECTIONS)}")
 
 PHIF_TORQUATO = _PHIF_TORQUATO
 """φf of Torquato's g0, Eq. (12): the unsheared (isotropic) limit of g0 under shearRatio
@@ -786,10 +780,13 @@ def steady_shear(phi: ArrayLike, e: ArrayLike, mu: ArrayLike = 0.0,
 class SourceTerms:
     """Per-cell closures of the dynamic model (Table I), regularised.
 
-    p, pPrime·dφ, tau, tau_s, tau_inertial in Pa; Jvis, Gamma in W/m³; nuInertial,
-    nuYield, lambda_ in m²/s (divided by ρs, OpenFOAM's convention: stress
+    p, pPrime·dφ, tau, tau_s, tau_inertial in Pa; Jvis, Gamma, Gamma_r in W/m³;
+    nuInertial, nuYield, lambda_ in m²/s (divided by ρs, OpenFOAM's convention: stress
     ρs ν 2 dev(D)); kappa in kg/(m s) (already multiplied by δλ); the rest
     dimensionless. ``phi_e`` is the floored volume fraction the closures used.
+    ``Gamma_r`` is the rotational temperature's loss (shearRatioRoughSpheres; 0
+    otherwise); ``delta_Gamma`` is shearRatio's δΓ whatever the option (with
+    shearRatioRoughSpheres Γ ≠ (ρs/d) K′ δΓ T^(3/2) where w < 1).
     """
 
     phi_e: Array
@@ -856,7 +853,7 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     """Per-cell quantities of the dynamic model, Table I, regularised (docs/model.md).
 
     Inputs: φ in [0, 1], T ≥ 0 (m²/s²), γ̇ ≥ 0 (1/s), e in (0, 1], μ ≥ 0, d > 0 (m),
-    ρs > 0 (kg/m³); all broadcast. Returns pressure p = ρs H T (Eq. 1, g0 of Eq. 31),
+    ρs > 0 (kg/m³); all broadcast (``Theta_r`` too). Returns pressure p = ρs H T (Eq. 1, g0 of Eq. 31),
     yield and inertial shear stresses (Eqs. 44–46), Jvis = τinertial γ̇ (Eq. 47),
     Γ = (ρs/d) K′ T^(3/2) δΓ (Eq. 50, δΓ corrected as in docs/model.md), the
     viscosities, GD conductivity (times δλ = 1 or δτ) and the intermediate factors.
@@ -869,8 +866,8 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     are weighted by the shear ratio r = γ̇d/√(T/M), so that the model is Table I
     exactly wherever r ≥ 1 (steady simple shear has r = 1) and Garzó–Dufty with
     eeff and Torquato's g0 at r = 0 (:func:`shear_ratio_weight`).
-    ``"shearRatioRoughSpheres"`` (NumPy only so far; docs/model.md, "Unsheared states
-    with spin") is shearRatio with the isotropic part of the dissipation taken from the
+    ``"shearRatioRoughSpheres"`` (docs/model.md, "Unsheared states with spin") is
+    shearRatio with the isotropic part of the dissipation taken from the
     two-temperature theory of rough spheres instead of eeff,
 
         Γ = (ρs/d) T^(3/2) [w K′ δΓ(Eq. 51) + (1 − w) K(e) a_T(Θ_r/T)],

@@ -37,7 +37,7 @@ solution is Haff's law
              its s* depends on the run (:func:`rough_prediction`); its T_r/T at the window's
              end is a second record (quantity ``Tr_over_T_end``).
 * ``shearRatioRoughSpheres`` the closure of that name (mkt.model.source_terms; beyond the
-             paper, NumPy only so far; docs/model.md "Unsheared states with spin"): at
+             paper; docs/model.md "Unsheared states with spin"): at
              γ̇ = 0, w = 0 and Γ = (ρs/d) K(e) a_T(Θ_r/T) T^(3/2) with Torquato's g0,
              Θ_r carried by its own equation — integrated through source_terms from the
              run's T_r0/T0 and fitted over each replica's window like ``roughSpheres``

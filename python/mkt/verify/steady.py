@@ -117,9 +117,13 @@ def verify_steady_shear(params: Parameters | None = None, coeffs_file: Path | No
     from .references import Reference
 
     params = DEFAULT if params is None else params
-    if shearCorrection is not None and shearCorrection not in SHEAR_CORRECTIONS:
+    valid = tuple(s for s in SHEAR_CORRECTIONS if s != "shearRatioRoughSpheres")
+    if shearCorrection is not None and shearCorrection not in valid:
+        # shearRatioRoughSpheres needs a rotation table per (e, mu) and a Theta_r field:
+        # its closures are checked point by point (verify_closures), and in steady shear
+        # (w = 1) it is Table I there (tests/test_model_spin_closure.py)
         raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
-                         f"{', '.join(SHEAR_CORRECTIONS)}")
+                         f"{', '.join(valid)} in the steady-shear check")
     t0 = time.perf_counter()
     runner.plugin_library(family)
     phis, es, mus = pts_mod.steady_shear_set(reduced)
