@@ -79,8 +79,9 @@ CASES = [
     ("shearCorrection_unknown", _ras(OK + "        shearCorrection tableI;\n"),
      "shearCorrection"),
     # shearRatioRoughSpheres (beyond the paper): its table of the particle pair
-    ("shearRatioRoughSpheres_without_rotationTable",
-     _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"), "rotationTable"),
+    ("rotationTable_not_a_dictionary",
+     _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"
+          "        rotationTable 1;\n"), "rotationTable"),
     ("rotationTable_of_another_mu",
      _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"
           "        rotationTable { e 0.8; mu 0.5; rho (0.1 1); aT (1 1); aR (0 0); }\n"), "mu"),

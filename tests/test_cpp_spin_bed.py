@@ -25,15 +25,20 @@ DEFAULT_LINE = ("shearCorrection         shearRatio; // the default; none = Tabl
 
 
 def _case(prepared, dest, mu: float, spin: bool):
+    """With spin and μ = 0: the rotationTable of `mkt tables --rotation` and a
+    0/Theta_r.particles file; with μ = 0.3 neither (the library computes the table and
+    starts Θ_r at Θ)."""
     case = clone(prepared, dest)
     tp = case / "constant" / "turbulenceProperties.particles"
     edit_once(tp, "mu                      0.3;", f"mu                      {mu!r};")
-    if spin:
+    if spin and mu == 0.0:
         table = "\n".join("        " + ln for ln in rotation_table_entry(0.8, mu).splitlines())
         edit_once(tp, DEFAULT_LINE, "shearCorrection         shearRatioRoughSpheres;\n" + table)
         th = (case / "0" / "Theta.particles").read_text()
         (case / "0" / "Theta_r.particles").write_text(
             th.replace("Theta.particles", "Theta_r.particles"))
+    elif spin:
+        edit_once(tp, DEFAULT_LINE, "shearCorrection         shearRatioRoughSpheres;")
     t = run_steps(case, SOLVER, STEPS, [str(lib_path(FAMILY))])
     return case, t
 
@@ -69,3 +74,6 @@ def test_friction_changes_the_bed_and_spin_stays_bounded(beds):
         assert np.max(np.abs(x - y)) > 1e-5 * np.max(np.abs(x)), name
     tr = read_field(b, t, "Theta_r.particles")
     assert np.all(np.isfinite(tr)) and tr.min() >= 0.0 and tr.max() > 0.0
+    log = (b / "log.solver").read_text()
+    assert "initialised to Theta.particles" in log           # no 0/Theta_r file
+    assert "rotationTable: 240 nodes" in log                 # the library's own table

@@ -47,6 +47,8 @@ def test_reduced_closures_agree_with_numpy(family, tmp_path):
     for e, mu in points.SPIN_PAIRS:
         for q in ("Gamma", "gammaCoeff", "Gamma_r", "p", "shearWeight"):
             assert f"mktSpin.closures.{q} (e={e}, mu={mu})" in names
+            # and with the table the library computes itself (RoughSpheresTable.H)
+            assert f"mktSpinOwn.closures.{q} (e={e}, mu={mu})" in names
 
 
 def test_spin_closures_against_another_pairs_table_fail(tmp_path):

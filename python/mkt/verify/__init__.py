@@ -231,11 +231,12 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
         with tempfile.TemporaryDirectory(prefix="mkt-verify-", dir=workdir) as tmp:
             c2 = _evaluate(family, sp, _spin_model_set(params, coeffs_file, e, mu), Path(tmp))
         tab = rotation_table(e, mu)
-        r2 = {k: v for k, v in refs.mkt_references(sp, params, "mktSpin", "none",
-                                                    submodels=False,
-                                                    shearCorrection="shearRatioRoughSpheres",
-                                                    rotation=tab).items()
-              if k.startswith("mktSpin.") or k == "in.Theta_r"}
+        r2 = {}
+        for prefix in ("mktSpin", "mktSpinOwn"):   # the table given, and the library's own
+            r2.update({k: v for k, v in refs.mkt_references(
+                sp, params, prefix, "none", submodels=False,
+                shearCorrection="shearRatioRoughSpheres", rotation=tab).items()
+                if k.startswith(prefix + ".") or k == "in.Theta_r"})
         res2, _ = cmp.compare(c2, r2)
         for r in res2:
             r.name = f"{r.name} (e={e}, mu={mu})"
@@ -247,10 +248,24 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
 
 
 def _spin_model_set(params: Parameters, coeffs_file: Path | None, e: float, mu: float) -> str:
-    """The model set of shearCorrection shearRatioRoughSpheres for one particle pair."""
+    """The model sets of shearCorrection shearRatioRoughSpheres for one particle pair:
+    ``mktSpin`` with the rotationTable of `mkt tables --rotation`, ``mktSpinOwn`` without
+    (the library computes it from the contact law, RoughSpheresTable.H)."""
     body = _indent(_coeffs_body(params, coeffs_file), 8)
     table = _indent(rotation_table_entry(e, mu), 12)
     return f"""\
+    mktSpinOwn
+    {{
+        prefix                  mktSpinOwn;
+        closures                yes;
+        conductivityCorrection  none;
+        ChialvoSundaresanCoeffs
+        {{
+{body}
+            mu 0;
+            shearCorrection shearRatioRoughSpheres;
+        }}
+    }}
     mktSpin
     {{
         prefix                  mktSpin;

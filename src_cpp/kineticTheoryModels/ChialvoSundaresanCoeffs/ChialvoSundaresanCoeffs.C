@@ -22,6 +22,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ChialvoSundaresanCoeffs.H"
+#include "RoughSpheresTable.H"
 #include "mktKeywords.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -359,15 +360,26 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::readRotationTable
     // The two-temperature factors a_T(rho), a_R(rho) of the particles' e and
     // mu (python/mkt/rough_spheres.py; written by `mkt tables --rotation`)
     ChialvoSundaresanClosures::Constants& c = constants_;
+    if (!dict.found("rotationTable", keyType::LITERAL))
+    {
+        // computed from the calibration's contact law at the model's e and mu
+        // (RoughSpheresTable.H: the algorithm of python/mkt/rough_spheres.py)
+        ChialvoSundaresanClosures::roughSpheres::table
+        (
+            c.e, c.mu, c.rotationRho, c.rotationAT, c.rotationAR
+        );
+        return;
+    }
     if (!dict.isDict("rotationTable"))
     {
         mkt::fatalKeyword
         (
             dict,
             "rotationTable",
-            "shearCorrection shearRatioRoughSpheres needs the sub-dictionary"
-            " rotationTable { e; mu; rho (...); aT (...); aR (...); } of the"
-            " particles' e and mu (write it with `mkt tables --rotation`)"
+            "rotationTable must be a sub-dictionary { e; mu; rho (...); aT (...);"
+            " aR (...); } of the particles' e and mu (`mkt tables --rotation`;"
+            " without it the library computes the table of the calibration's"
+            " contact law)"
         );
     }
     const dictionary& t = dict.subDict("rotationTable");

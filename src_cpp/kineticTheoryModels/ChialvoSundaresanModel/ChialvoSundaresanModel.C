@@ -559,24 +559,30 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
     if (coeffs_.rotation())
     {
         // shearCorrection shearRatioRoughSpheres: the rotational temperature
-        // is a field of the case, read and written like Theta
-        Theta_r_.reset
+        // is a field of the case, read and written like Theta; without a
+        // file it starts at Theta (equipartition), with Theta's boundary
+        // conditions
+        IOobject io
         (
-            new volScalarField
-            (
-                IOobject
-                (
-                    IOobject::groupName("Theta_r", phase.name()),
-                    U.time().timeName(),
-                    U.mesh(),
-                    IOobject::MUST_READ,
-                    IOobject::AUTO_WRITE
-                ),
-                U.mesh()
-            )
+            IOobject::groupName("Theta_r", phase.name()),
+            U.time().timeName(),
+            U.mesh(),
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
         );
+        const bool found = io.typeHeaderOk<volScalarField>(true);
+        if (found)
+        {
+            Theta_r_.reset(new volScalarField(io, U.mesh()));
+        }
+        else
+        {
+            io.readOpt() = IOobject::NO_READ;
+            Theta_r_.reset(new volScalarField(io, Theta_));
+        }
         Info<< "    transporting the rotational temperature "
-            << Theta_r_().name() << " (shearCorrection shearRatioRoughSpheres)"
+            << Theta_r_().name() << " (shearCorrection shearRatioRoughSpheres; "
+            << (found ? "read" : "initialised to " + Theta_.name()) << ")"
             << endl;
     }
 
