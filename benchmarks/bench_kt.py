@@ -22,8 +22,9 @@ them one after the other instead). The ratio reported is the median of the
 per-pair ratios; the ratio of the fastest runs of each model and the wall-clock
 ratios (``ClockTime``) are printed too.
 
-With ``--instructions`` the three (stock, CS-none, CS-shearRatio) run under valgrind's
-callgrind instead, and the instructions executed per step are compared: a count the
+With ``--instructions`` the three (stock, CS-none, CS-shearRatio; ``--models`` chooses,
+e.g. ``CS-none,CS-spin`` for ``shearCorrection shearRatioRoughSpheres``, which also
+transports Θ_r) run under valgrind's callgrind instead, and the instructions executed per step are compared: a count the
 load of the machine does not change (the CPU-time ratios spread by +-8 % per repeat
 even on an idle machine), with the RAS model's own ``correct()`` share and the linear
 solvers' iterations per step, so that a difference can be told apart as closure code
@@ -34,6 +35,7 @@ Usage:
                                   [--repeats 3] [--skip 20] [--keep DIR]
                                   [--sequential] [--shear-correction | --diagnostics]
     python benchmarks/bench_kt.py --instructions [--steps 60] [--skip 20]
+                                  [--models stock,CS-none,CS-shearRatio,CS-spin]
 Needs the installed Debian OpenFOAM v1912 and the plug-in in platform/lib
 (``bash scripts/setup.sh``).
 """
@@ -57,6 +59,7 @@ from cpp_cases.foamcase import (DELTA_T, FAMILIES, clone, copy_tutorial, cs_ras,
 CS_COEFFS = "        e 0.8;\n        mu 0.3;\n"
 EXTRA = {"ChialvoSundaresan": "", "CS-none": "        shearCorrection none;\n",
          "CS-shearRatio": "        shearCorrection shearRatio;\n",
+         "CS-spin": "        shearCorrection shearRatioRoughSpheres;\n",
          "CS-diagnostics": "        writeDiagnostics on;\n"}
 """model name -> the coefficients written besides e and mu ("": the C++ defaults)"""
 
@@ -144,7 +147,15 @@ def main(argv: list[str] | None = None) -> int:
                          "CS-none, CS-shearRatio), a count the machine's load does not "
                          "change; --steps timed steps after --skip (--steps 60 --skip 20: "
                          "~15 min on 2 cores)")
+    ap.add_argument("--models", default="stock,CS-none,CS-shearRatio",
+                    help="with --instructions: the models counted, comma-separated, from "
+                         f"stock, {', '.join(EXTRA)} (default stock,CS-none,CS-shearRatio)")
     args = ap.parse_args(argv)
+    args.models = tuple(m for m in args.models.split(",") if m)
+    bad = [m for m in args.models if m != "stock" and m not in EXTRA]
+    if bad or not args.models:
+        ap.error(f"--models = {','.join(args.models)!r}: unknown {bad}; valid: stock, "
+                 f"{', '.join(EXTRA)}")
     if args.instructions:
         if args.steps < 1:
             ap.error(f"--steps = {args.steps} must be at least 1 with --instructions")
@@ -280,8 +291,8 @@ def correct_instructions(path: Path) -> int:
 
 
 def instructions_benchmark(args: argparse.Namespace) -> int:
-    """Instructions per time step of stock, CS-none and CS-shearRatio, counted by
-    callgrind: each model runs twice from the same start, for ``skip`` and for
+    """Instructions per time step of ``args.models`` (stock, CS-none and CS-shearRatio by
+    default), counted by callgrind: each model runs twice from the same start, for ``skip`` and for
     ``skip + steps`` steps; per step = (I_long - I_short)/steps, so start-up, mesh and
     field reading cancel. A count of what the CPU executes, repeatable to ~1e-4
     whatever else the machine does (the wall-time ratios of the other
@@ -291,7 +302,7 @@ def instructions_benchmark(args: argparse.Namespace) -> int:
         print("bench_kt.py: --instructions needs valgrind (apt-get install valgrind)",
               file=sys.stderr)
         return 2
-    models = ("stock", "CS-none", "CS-shearRatio")
+    models = args.models
     per_step: dict[str, float] = {}
     with tempfile.TemporaryDirectory(prefix="bench_kt_") as tmp:
         work = args.keep or Path(tmp)
@@ -329,9 +340,10 @@ def instructions_benchmark(args: argparse.Namespace) -> int:
         print(f"{m:14s} {per_step[m]:.6e} instructions/step, of which the RAS model's "
               f"correct() {ras_step:.4e} ({100 * ras_step / per_step[m]:.2f} %); "
               f"{it:.2f} solver iterations/step")
-    for a, b in (("CS-shearRatio", "CS-none"), ("CS-none", "stock"),
-                 ("CS-shearRatio", "stock")):
-        print(f"{a}/{b}: {per_step[a] / per_step[b]:.4f}")
+    base_model = "CS-none" if "CS-none" in models else models[0]
+    for a in models:
+        if a != base_model:
+            print(f"{a}/{base_model}: {per_step[a] / per_step[base_model]:.4f}")
     return 0
 
 

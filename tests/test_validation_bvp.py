@@ -405,3 +405,96 @@ def test_check_tables(tmp_path):
     assert "-33.3 % ✗" in ctab                    # u 1.5x DEM: the model is 1/1.5 - 1 off
     assert "| refit | no steady flow ✗" in ctab
     assert "0 (steady at every depth)" in ctab and "θ < θ_stop = 22.67°" in ctab
+
+
+# ------------------------------------------------------ shearCorrection shearRatioRoughSpheres
+@pytest.fixture(scope="module")
+def spin():
+    return bvp.material("shearRatioRoughSpheres", E, MU)
+
+
+@pytest.mark.parametrize("e, mu", [(0.9, 0.5), (0.8, 0.3), (0.7, 0.1), (0.99, 1.0)])
+def test_spin_balance_rho(e, mu):
+    """Material.rho_r is the root of a_R of the particles' table (exactly, on its linear
+    interpolation) and of the two-temperature theory's own quadrature (to the table's
+    node spacing); a_R changes sign there (spin gained below, lost above)."""
+    from mkt import rough_spheres
+    m = bvp.material("shearRatioRoughSpheres", e, mu)
+    rho = m.rho_r
+    tab = rough_spheres.rotation_table(e, mu)
+    aT, aR = tab.factors([0.5 * rho, rho, 2.0 * rho])
+    assert abs(aR[1]) < 1e-12 * abs(aR[2]) and aR[0] < 0.0 < aR[2]
+    _, aq = rough_spheres.gas(e, mu).factors([rho, 2.0 * rho])
+    assert abs(aq[0]) < 2e-3 * aq[1]
+    assert bvp.material("refit-shearRatioRoughSpheres", e, mu).rho_r == rho
+
+
+def test_spin_balance_without_friction():
+    """mu = 0: a_R is 0 at every ratio, so there is no root (None) and rho_r is 1 — any value
+    gives the same closures (a_T = 1), which equal shearRatio's."""
+    from mkt import rough_spheres
+    assert rough_spheres.rotation_table(0.9, 0.0).balance_rho() is None
+    m = bvp.material("shearRatioRoughSpheres", 0.9, 0.0)
+    assert m.rho_r == 1.0
+    phi, T, gd = np.array([0.05, 0.3, 0.5]), np.array([1e-2, 1e-3, 1e-4]), np.array([0.0, 5.0, 50.0])
+    a = bvp.local(m, phi, T, gd)
+    b = bvp.local(bvp.material("shearRatio", 0.9, 0.0), phi, T, gd)
+    assert np.allclose(a.Gamma, b.Gamma, rtol=1e-13) and np.allclose(a.p, b.p, rtol=1e-14)
+
+
+def test_spin_layers_lose_no_spin(spin):
+    """In the 1-D layers Theta_r = rho_r Theta: the closure's spin dissipation Gamma_r is 0
+    there (the steady Theta_r equation without gas or convection) while Gamma differs from
+    shearRatio's where r < 1; negative control: Theta_r = Theta loses spin (Gamma_r > 0)."""
+    from mkt import rough_spheres
+    from mkt.validation import materials
+    phi = np.array([0.02, 0.1, 0.3, 0.5, 0.55])
+    T = np.array([1e-2, 4e-3, 1e-3, 1e-4, 1e-5])
+    gd = np.array([0.0, 5.0, 20.0, 30.0, 1.0])
+    st = materials._source_terms(spin, phi, T, gd)
+    assert np.all(np.abs(st.Gamma_r) < 1e-12 * st.Gamma)
+    sr = bvp.local(bvp.material("shearRatio", E, MU), phi, T, gd)
+    r = bvp.shear_ratio(spin, phi, T, gd)
+    low = r < 1.0
+    assert 3 <= low.sum() < low.size
+    assert np.all(np.abs(st.Gamma / sr.Gamma - 1)[low] > 1e-3)
+    assert np.allclose(st.Gamma[~low], sr.Gamma[~low], rtol=1e-13)   # r >= 1: Table I
+    off = model.source_terms(phi, T, gd, E, MU, spin.d, spin.rho_s,
+                             shearCorrection="shearRatioRoughSpheres", Theta_r=T,
+                             rotation=rough_spheres.rotation_table(E, MU))
+    assert np.all(off.Gamma_r > 1e-3 * off.Gamma)
+
+
+def test_spin_steady_layers_are_table_I(paper, spin):
+    """Homogeneous Couette and the chute's local layers have r = 1: the option is Table I
+    there to round-off, whatever Theta_r (so the chute and Couette checks of the records
+    are the paper model's)."""
+    for phi in (0.1, 0.3, 0.5):
+        a = bvp.couette_homogeneous(paper, H, U, phi)
+        b = bvp.couette_homogeneous(spin, H, U, phi)
+        for q in ("Theta", "p", "tau", "Jvis", "Gamma", "kappa"):
+            assert np.allclose(getattr(b, q), getattr(a, q), rtol=1e-13, atol=0), (phi, q)
+    assert bvp.theta_stop(spin) == pytest.approx(bvp.theta_stop(paper), abs=1e-12)
+    for th in (22.0, 25.0, 30.0):
+        a, b = bvp.chute_local(paper, 0.02, th), bvp.chute_local(spin, 0.02, th)
+        for q in ("u", "Theta", "p", "tau", "Gamma", "Jvis"):
+            assert np.allclose(getattr(b, q), getattr(a, q), rtol=1e-12,
+                               atol=1e-14 * np.abs(getattr(a, q)).max()), (th, q)
+
+
+def test_spin_hot_walls_balances(spin, paper):
+    """Hot walls (r < 1 across the gap) with the option: momentum (p, tau uniform) and the
+    integrated Theta balance hold with the option's own closures; the core differs from
+    shearRatio's (negative control: the rough-sphere dissipation acts)."""
+    hom = bvp.couette_homogeneous(paper, H, U, 0.3)
+    Tw = 2.0 * float(hom.Theta[0])
+    ref = bvp.couette(paper, H, U, 0.3, Theta_wall=Tw, tol=1e-7)
+    b = bvp.couette(spin, H, U, 0.3, Theta_wall=Tw, tol=1e-7, table_I=ref)
+    c = bvp.couette(bvp.material("shearRatio", E, MU), H, U, 0.3, Theta_wall=Tw, tol=1e-7,
+                    table_I=ref)
+    assert np.ptp(b.p) / b.p.mean() < 1e-10 and np.ptp(b.tau) / b.tau.mean() < 1e-10
+    lc = bvp.local(spin, b.phi, b.Theta, b.gamma_dot)
+    assert np.allclose(lc.Gamma, b.Gamma, rtol=1e-12)
+    prod, diss = np.trapezoid(b.Jvis, b.z), np.trapezoid(b.Gamma, b.z)
+    assert prod + (b.q[-1] - b.q[0]) == pytest.approx(diss, rel=2e-4)
+    assert abs(b.core(b.Theta) / c.core(c.Theta) - 1) > 1e-5

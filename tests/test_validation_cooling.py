@@ -176,3 +176,28 @@ def test_openfoam_0d_cooling_matches_the_ode() -> None:
     d = fc.check_run("paper", 1.0, 0.0, 1e-3, 10, mu_gas=fc.MU_GAS_DRAG, writes=1)
     assert max(d["max_rel_dev"]) < 1e-6
     assert max(d["max_rel_dev_closed_form"]) < 0.01          # first order in dt, 1e-3 s
+
+
+@pytest.mark.openfoam
+def test_openfoam_0d_spin_feeding_translation_stays_positive() -> None:
+    """shearRatioRoughSpheres with spin ten times hotter than translation (e 0.9, μ 0.5):
+    Γ < 0 (spin feeds Θ), so the RAS model treats it explicitly (fvm::SuSp). At a step
+    where the implicit treatment's denominator 1 + Δt gammaCoeff/(1.5 φ ρs) is negative:
+    OpenFOAM = the discrete map with the split to 1e-9, Θ stays positive and rises while
+    the total (3/2)(Θ + Θ_r) falls every step (collisions only dissipate); negative
+    control: the implicit map gives Θ < 0 at φ = 0.5 and creates energy at φ = 0.4."""
+    from mkt.validation import foam_cooling as fc
+    phi, dt, n = np.array(fc.PHIS), 4e-3, 5
+    gc = fc.gamma_coeff(fc.SPIN, phi, np.full(phi.size, fc.THETA0), 0.9, 0.5,
+                        np.full(phi.size, 10.0 * fc.THETA0))
+    assert np.all(gc < 0) and np.min(1 + dt * gc / (1.5 * phi * fc.RHO_S)) < 0
+    r = fc.check_run(fc.SPIN, 0.9, 0.5, dt, n, writes=n, rho0=10.0)
+    assert max(r["max_rel_dev"]) < 1e-9 and max(r["max_rel_dev_Theta_r"]) < 1e-9
+    th, tr = np.array(r["Theta_openfoam"]), np.array(r["Theta_r_openfoam"])
+    assert th.shape == (n + 1, phi.size) and np.all(th > 0) and np.all(tr >= 0)
+    assert np.all(th[1] > th[0])                              # spin feeds translation
+    energy = th + tr
+    assert np.all(np.diff(energy, axis=0) < 0)
+    old = fc.discrete_ode(fc.SPIN, phi, 0.9, 0.5, dt, 1, rho0=10.0, implicit_gain=True)
+    old_r = fc.discrete_ode(fc.SPIN, phi, 0.9, 0.5, dt, 1, rho0=10.0, rotational=True)
+    assert old[1, -1] < 0 and old[1, -2] + old_r[1, -2] > energy[0, -2]

@@ -80,6 +80,17 @@ def test_bad_case_input(tmp_path):
         foam1d.write_case(tmp_path / "x", foam1d.CouetteCase(n=10, Theta_wall=-1.0))
 
 
+def test_case_names_the_variants_shear_correction():
+    """The 1-D case's ChialvoSundaresanCoeffs carry the variant's shearCorrection (the
+    BVP's), e.g. shearRatioRoughSpheres for refit-shearRatioRoughSpheres."""
+    from mkt import params
+    for v, sc in (("paper", "none"), ("refit-shearRatio", "shearRatio"),
+                  ("shearRatioRoughSpheres", "shearRatioRoughSpheres"),
+                  ("refit-shearRatioRoughSpheres", "shearRatioRoughSpheres")):
+        text = foam1d._turbulence(foam1d.CouetteCase(n=10, variant=v), params.DEFAULT)
+        assert f"shearCorrection         {sc};" in text, v
+
+
 def test_convergence_table_keeps_each_profile_once(tmp_path):
     """write_convergence/read_convergence: series that share a reference profile get it
     back equal, stored once; series without one and a missing file read as before."""

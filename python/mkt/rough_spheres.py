@@ -276,6 +276,22 @@ class RotationTable:
             raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
         return np.interp(r, self.rho, self.a_T), np.interp(r, self.rho, self.a_R)
 
+    def balance_rho(self) -> float | None:
+        """ρ0 with a_R(ρ0) = 0 on the table's interpolation: Θ_r/Θ where collisions
+        neither gain nor lose spin, the value the closure's Θ_r equation settles at in a
+        steady flow without gas and without convection of Θ_r (the 1-D chute and Couette
+        layers).  None without friction (μ = 0: a_R ≡ 0, any ρ; a_T = 1 whatever it is).
+        Raises ValueError where a_R keeps one sign over the whole table."""
+        if not np.any(self.a_R != 0.0):
+            return None
+        k = np.nonzero((self.a_R[:-1] <= 0.0) & (self.a_R[1:] > 0.0))[0]
+        if k.size == 0:
+            raise ValueError(f"rotationTable e = {self.e}, mu = {self.mu}: a_R keeps one sign "
+                             f"over rho {self.rho[0]:g}..{self.rho[-1]:g}: no spin balance")
+        j = int(k[0])
+        r0, r1, a0, a1 = self.rho[j], self.rho[j + 1], self.a_R[j], self.a_R[j + 1]
+        return float(r0 - a0 * (r1 - r0) / (a1 - a0))
+
 
 @lru_cache(maxsize=64)
 def rotation_table(e: float, mu: float, kt_over_kn: float = KT_OVER_KN) -> RotationTable:

@@ -8,7 +8,8 @@ accelerating, decelerating), ``global.u`` (mean velocity), ``derived`` (froude =
 u_mean/√(g cosθ h_count), thickness) and ``profiles`` (phi, ux, T).
 
 Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock, shearRatio,
-refit-shearRatio — the last two with ``shearCorrection shearRatio``, which every layer of
+refit-shearRatio, shearRatioRoughSpheres, refit-shearRatioRoughSpheres — the last four
+with ``shearCorrection shearRatio`` or ``shearRatioRoughSpheres``, which every layer of
 this closed form leaves at Table I, r = 1, checked in the tests): the steady, fully
 developed layer with zero Θ flux at the base and at the free surface, which the BVP
 solves in closed form (:func:`bvp.chute_local`): every layer is in steady homogeneous
@@ -46,6 +47,13 @@ REPO = bvp.REPO
 DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "chute"
 FIGURE_DIR = REPO / "docs" / "figures" / "validation"
 MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+"""The models drawn in the figures."""
+SPIN_MODELS = ("shearRatioRoughSpheres", "refit-shearRatioRoughSpheres")
+"""``shearCorrection shearRatioRoughSpheres`` (Θ_r at its spin balance in these steady
+layers, :attr:`materials.Material.rho_r`): in the records and the checks, not drawn (where
+r = 1 they are Table I, so their curves are the shearRatio ones)."""
+RECORD_MODELS = MODELS + SPIN_MODELS
+"""The models of the records (``mkt validate report --json``)."""
 COLOURS = {"paper": "C0", "refit": "C1", "stock": "C2", "shearRatio": "C5",
            "refit-shearRatio": "C6"}
 """Line colours per model (shearRatio as in the cooling figures)."""
@@ -118,7 +126,8 @@ def predict(variant: str, state: dict[str, float],
         return None
 
 
-def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> list[Record]:
+def records(results: list[dict[str, Any]],
+            models: tuple[str, ...] = RECORD_MODELS) -> list[Record]:
     recs: list[Record] = []
     for res in results:
         st = _state(res)
@@ -313,11 +322,11 @@ def summary(recs: list[Record]) -> str:
                      "finished result): model curves only")
     pairs = sorted({(r.state["e"], r.state["mu"]) for r in recs}) or list(MODEL_PAIRS)
     for e, mu in pairs:
-        for v in MODELS:
+        for v in RECORD_MODELS:
             ts, tm = theta_range(v, e, mu)
             lines.append(f"chute {v:6s} e={e:g} mu={mu:g}: steady uniform flow for "
                          f"{ts:.2f} deg < theta < {tm:.2f} deg at every depth (no h_stop(theta))")
-    for v in MODELS:
+    for v in RECORD_MODELS:
         fl = [r for r in recs if r.model == v and r.quantity == "flows" and r.dem is not None]
         if fl:
             agree = sum(1 for r in fl if r.prediction == r.dem)
@@ -325,7 +334,8 @@ def summary(recs: list[Record]) -> str:
     return "\n".join(lines) + "\n"
 
 
-CHECK_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+CHECK_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio",
+                "shearRatioRoughSpheres")
 CHECK_PHI, CHECK_U, CHECK_HSTOP = 0.015, 0.15, 0.10
 """The chute checks where DEM flows steadily (docs/validation.md § 3.2): core φ within
 0.015, ū within 15 %, h_stop(θ) within 10 %."""

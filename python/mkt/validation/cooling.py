@@ -133,14 +133,19 @@ def solve_ode(name: str, phi: float, e: float, mu: float, T0: float, t_end: floa
     return sol.t, sol.y[0]
 
 
+def _windows(point: dict[str, Any]) -> tuple[tuple[float, float], ...]:
+    """The fit windows (growth_start, growth_end) of a DEM point's fitted replicas."""
+    return tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
+                 for r in point["replicas"] if r.get("fit"))
+
+
 def rough_prediction(point: dict[str, Any]) -> dict[str, float]:
     """The ``roughSpheres`` model for one DEM point: s* (mean over the replicas of the
     least-squares slope over each replica's fit window) and T_r/T at the windows' start
     and end (means), from T_r0/T0 = the run's rot_ratio.  Frictionless points: GD exactly
     (a_T = 1, a_R = 0)."""
     st = point["state"]
-    windows = tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
-                    for r in point["replicas"] if r.get("fit"))
+    windows = _windows(point)
     return dict(_rough_prediction(float(st["phi"]), float(st["e"]), float(st["mu"]),
                                   float(point["metadata"]["settings"]["rot_ratio"]), windows))
 
@@ -163,8 +168,7 @@ def spin_prediction(point: dict[str, Any]) -> dict[str, float]:
     (s* and T_r/T at the windows' start and end, means over the replicas), from the
     closure's own source terms (:func:`closure_cooling`)."""
     st = point["state"]
-    windows = tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
-                    for r in point["replicas"] if r.get("fit"))
+    windows = _windows(point)
     key = (float(st["phi"]), float(st["e"]), float(st["mu"]),
            float(point["metadata"]["settings"]["rot_ratio"]))
     out = closure_cooling(key[0], key[1], key[2], key[3], windows)
@@ -204,8 +208,7 @@ def register_spin_points(points: list[dict[str, Any]]) -> None:
     one-point integration by ~1e-6, the ODE tolerance, measured)."""
     for p in points:
         st = p["state"]
-        windows = tuple((float(r["fit"]["growth_start"]), float(r["fit"]["growth_end"]))
-                        for r in p["replicas"] if r.get("fit"))
+        windows = _windows(p)
         if windows:
             _PENDING.setdefault((float(st["e"]), float(st["mu"]),
                                  float(p["metadata"]["settings"]["rot_ratio"]), SPIN_RTOL),

@@ -9,7 +9,9 @@ tau, each ``{"mean": [...], "sem": [...]}``) give the core values (middle half o
 the gap).
 
 Model (:mod:`mkt.validation.bvp`, variants paper, refit, stock, shearRatio and
-refit-shearRatio — paper and refit with ``shearCorrection shearRatio``), two ways:
+refit-shearRatio — paper and refit with ``shearCorrection shearRatio`` —, and
+shearRatioRoughSpheres, refit-shearRatioRoughSpheres — with ``shearRatioRoughSpheres``,
+Θ_r at its spin balance, :attr:`materials.Material.rho_r`), three ways:
 
 * ``<variant>``: the BVP of the gap with the OpenFOAM cases' walls (no slip,
   zero Θ flux). It is homogeneous simple shear at φ̄, γ̇ = γ̄ — so everything the
@@ -56,6 +58,13 @@ DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "couette"
 FIGURE_DIR = REPO / "docs" / "figures" / "validation"
 CONVERGENCE = Path(__file__).resolve().parent / "cases" / "couette1D" / "convergence.json"
 MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+"""The models drawn in the figures."""
+SPIN_MODELS = ("shearRatioRoughSpheres", "refit-shearRatioRoughSpheres")
+"""``shearCorrection shearRatioRoughSpheres`` (Θ_r at its spin balance in these steady
+layers, :attr:`materials.Material.rho_r`): in the records and the checks, not drawn (where
+r = 1 they are Table I, so their curves are the shearRatio ones)."""
+RECORD_MODELS = MODELS + SPIN_MODELS
+"""The models of the records (``mkt validate report --json``)."""
 COLOURS = {"paper": "C0", "refit": "C1", "stock": "C2", "shearRatio": "C5",
            "refit-shearRatio": "C6"}
 """Line colours per model (shearRatio as in the cooling figures)."""
@@ -113,7 +122,8 @@ def predict(variant: str, state: dict[str, float]) -> bvp.Profile:
     return bvp.couette_homogeneous(m, state["H"], state["H"] / 2.0, state["phi"])
 
 
-DEMWALL_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+DEMWALL_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio",
+                  "shearRatioRoughSpheres")
 """Models of the ``-demwalls`` records (the BVP with the DEM's wall slip and wall T)."""
 
 
@@ -167,7 +177,8 @@ def predict_local(variant: str, state: dict[str, float], phi: float,
             "tau_over_p_core": float(h.tau[0] / h.p[0])}
 
 
-def records(results: list[dict[str, Any]], models: tuple[str, ...] = MODELS) -> list[Record]:
+def records(results: list[dict[str, Any]],
+            models: tuple[str, ...] = RECORD_MODELS) -> list[Record]:
     """One record per (DEM state, model, quantity)."""
     recs: list[Record] = []
     for res in results:
@@ -437,7 +448,7 @@ def summary(recs: list[Record]) -> str:
     if not dem:
         lines.append("couette: no DEM data (dem_calibration/data/validation/couette has no "
                      "finished result): model curves only")
-    for m in MODELS + tuple(f"{v}-local" for v in MODELS) + \
+    for m in RECORD_MODELS + tuple(f"{v}-local" for v in RECORD_MODELS) + \
             tuple(f"{v}-demwalls" for v in DEMWALL_MODELS):
         for q in ("T_core", "tau_over_p_core"):
             errs = [r.rel_error for r in dem if r.model == m and r.quantity == q]
@@ -456,7 +467,8 @@ def summary(recs: list[Record]) -> str:
     return "\n".join(lines) + "\n"
 
 
-CHECK_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+CHECK_MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio",
+                "shearRatioRoughSpheres")
 CHECK_TOL = 0.15
 """The Couette check: core T and φ within 15 % of DEM (docs/validation.md § 2.3)."""
 

@@ -141,7 +141,7 @@ RAS
         equilibrium             off;
         ThetaPressureGradient   {'on' if c.theta_pressure_gradient else 'off'};
         conductivityCorrection  none;
-        shearCorrection         {"shearRatio" if c.variant.endswith("shearRatio") else "none"};
+        shearCorrection         {bvp.material(c.variant, c.e, c.mu).shearCorrection};
         residualAlpha           1e-4;
         maxNut                  1000;
         frictionalStressModel   none;

@@ -6,9 +6,11 @@ temporary copy with the walls and both phases at rest (U = 0, so γ̇ = 0, no
 production, no slip), a uniform initial Θ0 and no gravity: every cell holds the same
 homogeneous state and only Θ(t) evolves, by the model's own Θ equation
 
-    1.5 φ ρs (Θ^{n+1} − Θ^n)/Δt = −(gammaCoeff(Θ^n) + 3 K) Θ^{n+1}
+    1.5 φ ρs (Θ^{n+1} − Θ^n)/Δt = −(max(gammaCoeff, 0) + 3 K) Θ^{n+1} − min(gammaCoeff, 0) Θ^n
 
-(Euler implicit; gammaCoeff = Γ/Θ evaluated with the old Θ, 3K the drag damping J1,
+(Euler implicit where Γ dissipates, explicit where it is a gain — gammaCoeff < 0 only
+with ``shearRatioRoughSpheres`` and spin much hotter than translation, the RAS model's
+``fvm::SuSp``; gammaCoeff = Γ/Θ evaluated with the old Θ, 3K the drag damping J1,
 K the drag coefficient; the drag production J2 ∝ |U − Uc|² is zero).  The same
 discrete map with Γ from :mod:`mkt.model` (``paper``, ``refit``) or from the Lun
 dissipation with the stock model's g0 (``stock``: SinclairJackson, alphaMax 0.62, as
@@ -21,7 +23,8 @@ The gas does not matter: its viscosity is the tutorial's 1e-12 Pa s, so K = 18 �
 ``drag_over_dissipation``); the ODE carries the term anyway.
 
 ``shearRatioRoughSpheres`` (beyond the paper; docs/model.md "Unsheared states with
-spin") carries the rotational temperature Θ_r, started at Θ_r0 = RHO0_SPIN Θ0; its
+spin") carries the rotational temperature Θ_r, started at Θ_r0 = RHO0_SPIN Θ0 (or the
+``rho0`` of a run); its
 step in the RAS model (ChialvoSundaresanModel::solveThetaR) is, with Gamma_r of the
 closures at (Θ^n, Θ_r^n),
 
@@ -116,20 +119,26 @@ def _closures(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float
 
 def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: int,
                  mu_gas: float = MU_GAS, theta0: float = THETA0, *,
-                 rotational: bool = False) -> np.ndarray:
+                 rotational: bool = False, rho0: float = RHO0_SPIN,
+                 implicit_gain: bool = False) -> np.ndarray:
     """Θ after each of n Euler-implicit steps (lagged gammaCoeff), shape (n + 1, len(phi));
     with ``rotational`` (shearRatioRoughSpheres only) Θ_r instead, stepped as the module
-    doc says."""
+    doc says, from Θ_r0 = rho0 Θ0. ``implicit_gain``: a negative gammaCoeff implicit too
+    (the Sp(−gammaCoeff) the RAS model had before 2026-12-24; a negative control)."""
     phi = np.asarray(phi, dtype=float)
     out = np.empty((n + 1, len(phi)))
     th = np.full(len(phi), theta0)
-    tr = np.full(len(phi), RHO0_SPIN * theta0)
+    tr = np.full(len(phi), rho0 * theta0)
     out[0] = tr if rotational else th
     K = drag_K(phi, mu_gas)
     c = 1.5 * phi * RHO_S
     for k in range(n):
         gc, gr = _closures(name, phi, th, e, mu, tr if name == SPIN else None)
-        th = th / (1.0 + dt * (gc + 3.0 * K) / c)
+        if implicit_gain:
+            th = th / (1.0 + dt * (gc + 3.0 * K) / c)
+        else:
+            th = (th - dt * np.minimum(gc, 0.0) * th / c) \
+                / (1.0 + dt * (np.maximum(gc, 0.0) + 3.0 * K) / c)
         if name == SPIN:
             loss = np.maximum(gr, 0.0) / (tr + THETA_SMALL)
             tr = np.maximum((tr - dt * np.minimum(gr, 0.0) / c)
@@ -140,7 +149,7 @@ def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: 
 
 # --------------------------------------------------------------------------- OpenFOAM
 def _prepare(case: Path, name: str, e: float, mu: float, mu_gas: float, dt: float, n: int,
-             writes: int) -> list[str]:
+             writes: int, rho0: float = RHO0_SPIN) -> list[str]:
     """Copy the tutorial into ``case`` at rest with Θ0; returns the Allrun arguments."""
     from ..params import load as _load  # noqa: F401  (params_for reads the refit)
     from ..verify import _coeffs_body
@@ -200,7 +209,7 @@ def _prepare(case: Path, name: str, e: float, mu: float, mu_gas: float, dt: floa
             f = case / "0.orig" / "Theta_r.particles"
             th = (case / "0.orig" / "Theta.particles").read_text()
             f.write_text(re.sub(r"internalField\s+uniform [^;]+;",
-                                f"internalField   uniform {RHO0_SPIN * THETA0!r};",
+                                f"internalField   uniform {rho0 * THETA0!r};",
                                 th.replace("Theta.particles", "Theta_r.particles")))
         tp.write_text(t)
     return ["-family", "twoPhaseEuler", "-model", model_name, "-e", repr(e), "-mu", repr(mu),
@@ -210,7 +219,7 @@ def _prepare(case: Path, name: str, e: float, mu: float, mu_gas: float, dt: floa
 
 def run_openfoam(name: str, e: float, mu: float, dt: float, n: int, *,
                  mu_gas: float = MU_GAS, writes: int = WRITES,
-                 workdir: Path | None = None) -> dict[str, Any]:
+                 workdir: Path | None = None, rho0: float = RHO0_SPIN) -> dict[str, Any]:
     """Run one 0-D case; returns times [s] and Θ per block (mean of its cells) and the
     relative spread of Θ over a block's cells."""
     from foamlib import FoamFieldFile
@@ -220,7 +229,7 @@ def run_openfoam(name: str, e: float, mu: float, dt: float, n: int, *,
     runner.plugin_library("twoPhaseEuler")
     with tempfile.TemporaryDirectory(prefix="mkt-cooling-0d-", dir=workdir) as tmp:
         case = Path(tmp) / "case"
-        args = _prepare(case, name, e, mu, mu_gas, dt, n, writes)
+        args = _prepare(case, name, e, mu, mu_gas, dt, n, writes, rho0)
         env = runner.openfoam_env()
         env["MKT_PLATFORM"] = str(runner.platform_dir())
         env["PWD"] = str(case)
@@ -259,17 +268,22 @@ def run_openfoam(name: str, e: float, mu: float, dt: float, n: int, *,
 
 
 def check_run(name: str, e: float, mu: float, dt: float, n: int, *,
-              mu_gas: float = MU_GAS, writes: int = WRITES) -> dict[str, Any]:
-    """OpenFOAM against the discrete ODE (same Δt) and against the closed form."""
-    of = run_openfoam(name, e, mu, dt, n, mu_gas=mu_gas, writes=writes)
+              mu_gas: float = MU_GAS, writes: int = WRITES,
+              rho0: float = RHO0_SPIN) -> dict[str, Any]:
+    """OpenFOAM against the discrete ODE (same Δt) and against the closed form; ``rho0``
+    = Θ_r0/Θ0 of a shearRatioRoughSpheres run."""
+    if not (rho0 >= 0.0 and math.isfinite(rho0)):
+        raise ValueError(f"rho0 = {rho0!r} is outside the valid range [0, inf)")
+    of = run_openfoam(name, e, mu, dt, n, mu_gas=mu_gas, writes=writes, rho0=rho0)
     phi = np.array(PHIS)
-    ode = discrete_ode(name, phi, e, mu, dt, n, mu_gas)
+    ode = discrete_ode(name, phi, e, mu, dt, n, mu_gas, rho0=rho0)
     idx = np.rint(of["t"] / dt).astype(int)
     ref = ode[idx]
     dev = np.abs(of["Theta"] - ref) / ref
     gc = gamma_coeff(name, phi, np.full(len(phi), THETA0), e, mu,
-                     np.full(len(phi), RHO0_SPIN * THETA0) if name == SPIN else None)
+                     np.full(len(phi), rho0 * THETA0) if name == SPIN else None)
     out = {"model": name, "e": e, "mu": mu, "dt": dt, "steps": n, "mu_gas": mu_gas,
+           "rho0": rho0 if name == SPIN else None,
            "phi": list(PHIS), "t": of["t"].tolist(), "Theta_openfoam": of["Theta"].tolist(),
            "Theta_ode": ref.tolist(), "max_rel_dev": dev.max(axis=0).tolist(),
            "cell_spread": of["spread"], "wall_time_s": of["wall_time_s"],
@@ -277,7 +291,8 @@ def check_run(name: str, e: float, mu: float, dt: float, n: int, *,
     if name == SPIN:
         if "Theta_r" not in of:
             raise RuntimeError(f"0-D cooling run ({name}): no Theta_r.particles written")
-        ref_r = discrete_ode(name, phi, e, mu, dt, n, mu_gas, rotational=True)[idx]
+        ref_r = discrete_ode(name, phi, e, mu, dt, n, mu_gas, rotational=True,
+                             rho0=rho0)[idx]
         out["Theta_r_openfoam"] = of["Theta_r"].tolist()
         out["Theta_r_ode"] = ref_r.tolist()
         out["max_rel_dev_Theta_r"] = (np.abs(of["Theta_r"] - ref_r) / ref_r).max(0).tolist()

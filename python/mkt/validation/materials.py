@@ -3,8 +3,13 @@
 A :class:`Material` is particles (e, μ, d, ρs) and a closure variant — ``paper`` (Table I,
 :data:`mkt.params.DEFAULT`), ``refit`` (the DEM refit), ``stock`` (OpenFOAM's stock
 ``kineticTheory``, :mod:`mkt.stock`), ``shearRatio`` / ``refit-shearRatio`` (the same
-constants with ``shearCorrection="shearRatio"``, docs/model.md "Unsheared states"; the
-Table I variants pass ``shearCorrection="none"`` explicitly). :func:`local` gives the
+constants with ``shearCorrection="shearRatio"``, docs/model.md "Unsheared states") and
+``shearRatioRoughSpheres`` / ``refit-shearRatioRoughSpheres`` (with
+``shearCorrection="shearRatioRoughSpheres"``, docs/model.md "Unsheared states with spin";
+in the steady 1-D flows of :mod:`mkt.validation.bvp` its Θ_r equation has neither
+convection nor a gas, so Θ_r sits at the spin balance a_R(Θ_r/Θ) = 0 everywhere,
+:attr:`Material.rho_r`); the Table I variants pass ``shearCorrection="none"``
+explicitly). :func:`local` gives the
 closures at a local state (φ, Θ, γ̇); :func:`phi_from_p`, :func:`gamma_dot_from_tau`
 and :func:`phi_gamma_dot_from_p_tau` invert them for the unknowns of the
 boundary-value problems of :mod:`mkt.validation.bvp`. Units SI.
@@ -20,20 +25,23 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import model, stock
+from .. import model, rough_spheres, stock
 from .. import params as params_mod
 from ..params import DEFAULT, Parameters
 
 Array = NDArray[np.float64]
-Variant = Literal["paper", "refit", "stock", "shearRatio", "refit-shearRatio"]
-VARIANTS: tuple[str, ...] = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+Variant = Literal["paper", "refit", "stock", "shearRatio", "refit-shearRatio",
+                  "shearRatioRoughSpheres", "refit-shearRatioRoughSpheres"]
+VARIANTS: tuple[str, ...] = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio",
+                             "shearRatioRoughSpheres", "refit-shearRatioRoughSpheres")
+SPIN = "shearRatioRoughSpheres"
 
 REPO = Path(__file__).resolve().parents[3]
 REFIT_PATH = REPO / "dem_calibration" / "fit" / "params.json"
 
 __all__ = ["NoSolution", "Material", "material", "Local", "local", "phi_from_p",
            "gamma_dot_from_tau", "phi_gamma_dot_from_p_tau", "eta_min", "shear_ratio",
-           "VARIANTS", "Variant"]
+           "VARIANTS", "Variant", "SPIN"]
 
 
 class NoSolution(ValueError):
@@ -59,14 +67,25 @@ class Material:
 
     @property
     def sheared(self) -> bool:
-        """True for the ``shearCorrection shearRatio`` variants (closures depend on r)."""
+        """True for the ``shearCorrection shearRatio`` and ``shearRatioRoughSpheres``
+        variants (closures depend on r)."""
         return self.shearCorrection != "none"
 
     @property
     def table_I(self) -> "Material":
         """The same particles and constants with ``shearCorrection none`` (Table I)."""
-        return replace(self, variant=self.variant.replace("-shearRatio", "").replace(
-            "shearRatio", "paper"), shearCorrection="none")
+        base = "refit" if self.variant.startswith("refit") else \
+            "stock" if self.variant == "stock" else "paper"
+        return replace(self, variant=base, shearCorrection="none")
+
+    @property
+    def rho_r(self) -> float:
+        """Θ_r/Θ of the ``shearRatioRoughSpheres`` variants in a steady 1-D flow: the spin
+        balance a_R = 0 of the particles' rotation table
+        (:meth:`mkt.rough_spheres.RotationTable.balance_rho`; 1 without friction, where
+        a_R ≡ 0 and a_T = 1 at every ratio)."""
+        rho = rough_spheres.rotation_table(self.e, self.mu).balance_rho()
+        return 1.0 if rho is None else rho
 
     @property
     def phic(self) -> float:
@@ -85,7 +104,9 @@ def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 
     ``dem_calibration/fit/params.json`` (or ``params_path``), 'stock' OpenFOAM's stock
     kineticTheory closures (μ only labels the particles there: the stock model has no
     friction in its kinetic part); 'shearRatio' and 'refit-shearRatio' are 'paper' and
-    'refit' with ``shearCorrection="shearRatio"`` (docs/model.md, "Unsheared states").
+    'refit' with ``shearCorrection="shearRatio"`` (docs/model.md, "Unsheared states");
+    'shearRatioRoughSpheres' and 'refit-shearRatioRoughSpheres' with
+    ``shearCorrection="shearRatioRoughSpheres"`` ("Unsheared states with spin").
     """
     if variant not in VARIANTS:
         raise ValueError(f"variant = {variant!r} must be one of {VARIANTS}")
@@ -106,7 +127,8 @@ def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 
         p = params_mod.load(params_path or REFIT_PATH)
     if variant != "stock":
         p.check_mu(mu)
-    sc = "shearRatio" if variant.endswith("shearRatio") else "none"
+    sc = SPIN if variant.endswith(SPIN) else \
+        "shearRatio" if variant.endswith("shearRatio") else "none"
     return Material(variant, float(e), float(mu), float(d), float(rho_s), p,
                     conductivityCorrection, sc)
 
@@ -135,10 +157,15 @@ def _stock_parts(mat: Material, phi: Array, T: Array) -> tuple[Array, Array, Arr
 def _source_terms(mat: Material, phi: ArrayLike, T: ArrayLike,
                   gamma_dot: ArrayLike) -> model.SourceTerms:
     """:func:`mkt.model.source_terms` with the material's constants and keywords: the one
-    place the modified model's closures are evaluated (``shearCorrection`` included)."""
+    place the modified model's closures are evaluated (``shearCorrection`` included; for
+    ``shearRatioRoughSpheres`` with Θ_r = :attr:`Material.rho_r` Θ)."""
+    spin = {}
+    if mat.shearCorrection == SPIN:
+        spin = {"Theta_r": mat.rho_r * np.asarray(T, dtype=float),
+                "rotation": rough_spheres.rotation_table(mat.e, mat.mu)}
     return model.source_terms(phi, T, gamma_dot, mat.e, mat.mu, mat.d, mat.rho_s, mat.params,
                               conductivityCorrection=mat.conductivityCorrection,
-                              shearCorrection=mat.shearCorrection)
+                              shearCorrection=mat.shearCorrection, **spin)
 
 
 def shear_ratio(mat: Material, phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike) -> Array:

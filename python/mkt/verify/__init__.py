@@ -231,12 +231,13 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
         with tempfile.TemporaryDirectory(prefix="mkt-verify-", dir=workdir) as tmp:
             c2 = _evaluate(family, sp, _spin_model_set(params, coeffs_file, e, mu), Path(tmp))
         tab = rotation_table(e, mu)
-        r2 = {}
-        for prefix in ("mktSpin", "mktSpinOwn"):   # the table given, and the library's own
-            r2.update({k: v for k, v in refs.mkt_references(
-                sp, params, prefix, "none", submodels=False,
-                shearCorrection="shearRatioRoughSpheres", rotation=tab).items()
-                if k.startswith(prefix + ".") or k == "in.Theta_r"})
+        # one reference for both sets (the table given, and the library's own)
+        r2 = {k: v for k, v in refs.mkt_references(
+            sp, params, "mktSpin", "none", submodels=False,
+            shearCorrection="shearRatioRoughSpheres", rotation=tab).items()
+            if k.startswith("mktSpin.") or k == "in.Theta_r"}
+        r2.update({"mktSpinOwn" + k[len("mktSpin"):]: v for k, v in r2.items()
+                   if k.startswith("mktSpin.")})
         res2, _ = cmp.compare(c2, r2)
         for r in res2:
             r.name = f"{r.name} (e={e}, mu={mu})"

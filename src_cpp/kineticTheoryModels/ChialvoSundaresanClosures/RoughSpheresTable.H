@@ -146,10 +146,11 @@ inline void table
         psi[i] = std::exp(lnPsi[i]);
     }
     const std::vector<double> beta = betaContact(psi, e, mu);
-    std::vector<double> eta(nPsi);
+    std::vector<double> eta(nPsi), psi4(nPsi);
     for (int i = 0; i < nPsi; ++i)
     {
         eta[i] = (1.0 + beta[i])*q/(2.0*(1.0 + q));
+        psi4[i] = std::pow(psi[i], 4);
     }
 
     // numpy.geomspace(1e-3, 1e3, 240): 10^linspace(-3, 3), ends exact
@@ -174,7 +175,7 @@ inline void table
         for (int i = 0; i < nPsi; ++i)
         {
             const double A = 1.0/(4.0*T) + psi[i]*psi[i]/(2.0*st2);
-            const double w = std::pow(psi[i], 4)/(A*A*A);
+            const double w = psi4[i]/(A*A*A);
             const double yt = w*(eta[i]*a - eta[i]*eta[i]);
             const double yr = w*(eta[i]*(1.0 - a) - eta[i]*eta[i]/q);
             if (i > 0)

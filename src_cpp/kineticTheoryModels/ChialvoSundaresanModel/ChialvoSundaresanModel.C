@@ -1147,7 +1147,11 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
          ==
           - fvm::SuSp((PsCoeff*I) && gradU, Theta_)
           + (tau && gradU)
-          + fvm::Sp(-gammaCoeff, Theta_)
+            // Gamma = gammaCoeff Theta: implicit where it dissipates, explicit where it
+            // is a gain (gammaCoeff < 0: shearRatioRoughSpheres with spin much hotter
+            // than translation, docs/model.md), so the diagonal never loses the term
+            // (for gammaCoeff >= 0 the same matrix as Sp(-gammaCoeff), bit for bit)
+          - fvm::SuSp(gammaCoeff, Theta_)
           + fvm::Sp(-J1, Theta_)
           + fvm::Sp(J2/(Theta_ + ThetaSmall), Theta_)
           + fvOptions(alpha, rho, Theta_)
