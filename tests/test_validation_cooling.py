@@ -201,3 +201,11 @@ def test_openfoam_0d_spin_feeding_translation_stays_positive() -> None:
     old = fc.discrete_ode(fc.SPIN, phi, 0.9, 0.5, dt, 1, rho0=10.0, implicit_gain=True)
     old_r = fc.discrete_ode(fc.SPIN, phi, 0.9, 0.5, dt, 1, rho0=10.0, rotational=True)
     assert old[1, -1] < 0 and old[1, -2] + old_r[1, -2] > energy[0, -2]
+
+
+def test_0d_cooling_refuses_a_bad_spin_ratio() -> None:
+    """check_run names rho0 and its valid range before it runs anything."""
+    from mkt.validation import foam_cooling as fc
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(ValueError, match=r"rho0 = .* is outside the valid range \[0, inf\)"):
+            fc.check_run(fc.SPIN, 0.9, 0.5, 1e-3, 2, rho0=bad)
