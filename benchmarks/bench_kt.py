@@ -22,9 +22,9 @@ them one after the other instead). The ratio reported is the median of the
 per-pair ratios; the ratio of the fastest runs of each model and the wall-clock
 ratios (``ClockTime``) are printed too.
 
-With ``--instructions`` the three (stock, CS-none, CS-shearRatio; ``--models`` chooses,
-e.g. ``CS-none,CS-spin`` for ``shearCorrection shearRatioRoughSpheres``, which also
-transports Θ_r) run under valgrind's callgrind instead, and the instructions executed per step are compared: a count the
+With ``--instructions`` the three (stock, CS-none, CS-spin — ``shearCorrection
+shearRatioRoughSpheres``, the library's default, which also transports Θ_r; ``--models``
+chooses, e.g. ``CS-none,CS-shearRatio``) run under valgrind's callgrind instead, and the instructions executed per step are compared: a count the
 load of the machine does not change (the CPU-time ratios spread by +-8 % per repeat
 even on an idle machine), with the RAS model's own ``correct()`` share and the linear
 solvers' iterations per step, so that a difference can be told apart as closure code
@@ -143,13 +143,14 @@ def main(argv: list[str] | None = None) -> int:
                          "with writeDiagnostics on, one after the other (implies "
                          "--sequential)")
     ap.add_argument("--instructions", action="store_true",
-                    help="instructions per step under valgrind's callgrind (stock, "
-                         "CS-none, CS-shearRatio), a count the machine's load does not "
+                    help="instructions per step under valgrind's callgrind (--models; "
+                         "stock, CS-none, CS-spin), a count the machine's load does not "
                          "change; --steps timed steps after --skip (--steps 60 --skip 20: "
                          "~15 min on 2 cores)")
-    ap.add_argument("--models", default="stock,CS-none,CS-shearRatio",
+    ap.add_argument("--models", default="stock,CS-none,CS-spin",
                     help="with --instructions: the models counted, comma-separated, from "
-                         f"stock, {', '.join(EXTRA)} (default stock,CS-none,CS-shearRatio)")
+                         f"stock, {', '.join(EXTRA)} (default stock,CS-none,CS-spin: stock "
+                         "kineticTheory, Table I and the library's default shearCorrection)")
     args = ap.parse_args(argv)
     args.models = tuple(m for m in args.models.split(",") if m)
     bad = [m for m in args.models if m != "stock" and m not in EXTRA]

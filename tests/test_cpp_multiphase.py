@@ -121,7 +121,7 @@ def test_phase_pressure_derivative_uses_the_share_weighted_theta(bed, tmp_path):
     case = _clone(bed, tmp_path / "mix")
     for ph, th in (("particles1", "1e-3"), ("particles2", "3e-3")):
         _set_internal(case / "0" / f"Theta.{ph}", th)
-        _coeffs_edit(case, ph, "shearCorrection         shearRatio;",
+        _coeffs_edit(case, ph, "shearCorrection         shearRatioRoughSpheres;",
                      "shearCorrection         none;")
         _coeffs_edit(case, ph, "frictionalStressModel   JohnsonJacksonSummed;",
                      "frictionalStressModel   none;")

@@ -64,8 +64,13 @@ def cross_check(case, t, *, e=E, mu=MU, params=DEFAULT, cc="none", rtol=1e-12):
 
     a, T, gd = rd("alpha.particles"), rd("Theta.particles"), rd("gammaDot.particles")
     assert np.all(T >= 0) and np.all(T <= 100)
+    # the default shearCorrection (shearRatioRoughSpheres) at the written Θ_r; the
+    # library's own rotation table against NumPy's (equal to round-off)
+    spin = {}
+    if (case / t / "Theta_r.particles").is_file():
+        spin = {"Theta_r": np.asarray(rd("Theta_r.particles"), dtype=float) * np.ones_like(a)}
     st = model.source_terms(np.clip(a, 0.0, 1.0), T, gd, e, mu, D_PARTICLE, RHO_PARTICLE,
-                            params, conductivityCorrection=cc)
+                            params, conductivityCorrection=cc, **spin)
     expected = {
         "ps.particles": st.p, "chi.particles": st.chi, "Gamma.particles": st.Gamma,
         "Jvis.particles": st.Jvis, "nuYield.particles": st.nuYield,
@@ -138,7 +143,7 @@ def test_closures_equal_the_numpy_reference(long_runs, family, nprocs):
                 read_field(root, t, "Theta.particles"),
                 read_field(root, t, "gammaDot.particles"), E, MU, D_PARTICLE)))
     # the states cover the regimes: dilute and dense cells, the inertial limit of chi
-    # and both limits of the default shearCorrection shearRatio's weight (unsheared
+    # and both limits of the shear weight of the default shearCorrection (unsheared
     # cells, w -> 0, and Table I cells, w = 1; the quasi-static chi -> 0 of Table I at
     # low shear is then reached only near phic, not in this bed: the verify point sets
     # cover it)

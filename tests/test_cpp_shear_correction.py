@@ -43,7 +43,7 @@ def test_closures_with_shear_ratio_agree_with_numpy(family, tmp_path):
     res, _ = cmp.compare(cpp, ref)
     table = cmp.format_table(family, res, pts.tag, pts.phi)
     assert all(r.passed for r in res), table
-    assert len(res) == 33                       # every closure, the weight and Gamma_r (0)
+    assert len(res) == 34            # every closure, the weight, Gamma_r and Gamma_rCoeff (0)
     assert max(r.max_err for r in res) <= 1e-13, table
 
     # the states cover r < 1, r = 1 (steady shear), r > 1, gammaDot = 0 and T = 0

@@ -20,25 +20,28 @@ FAMILY = "twoPhaseEulerFoam"
 SOLVER = "twoPhaseEulerFoam"
 STEPS = 10
 THETA0 = 1e-4                  # the tutorial's Θ: uniform 0 plus referenceLevel 1e-4
-DEFAULT_LINE = ("shearCorrection         shearRatio; // the default; none = Table I as "
-                "printed (README)")
+TUTORIAL_LINE = ("shearCorrection         shearRatioRoughSpheres; // the default; none = "
+                 "Table I as printed (README)")
 
 
 def _case(prepared, dest, mu: float, spin: bool):
-    """With spin and μ = 0: the rotationTable of `mkt tables --rotation` and a
-    0/Theta_r.particles file; with μ = 0.3 neither (the library computes the table and
-    starts Θ_r at Θ)."""
+    """Without spin: ``shearCorrection shearRatio``. With spin and μ = 0: the keyword, the
+    rotationTable of `mkt tables --rotation` and a 0/Theta_r.particles file; with spin and
+    μ = 0.3 no keyword at all (the library's default), no table and no Θ_r file (the
+    library computes the table and starts Θ_r at Θ)."""
     case = clone(prepared, dest)
     tp = case / "constant" / "turbulenceProperties.particles"
     edit_once(tp, "mu                      0.3;", f"mu                      {mu!r};")
-    if spin and mu == 0.0:
+    if not spin:
+        edit_once(tp, TUTORIAL_LINE, "shearCorrection         shearRatio;")
+    elif mu == 0.0:
         table = "\n".join("        " + ln for ln in rotation_table_entry(0.8, mu).splitlines())
-        edit_once(tp, DEFAULT_LINE, "shearCorrection         shearRatioRoughSpheres;\n" + table)
+        edit_once(tp, TUTORIAL_LINE, "shearCorrection         shearRatioRoughSpheres;\n" + table)
         th = (case / "0" / "Theta.particles").read_text()
         (case / "0" / "Theta_r.particles").write_text(
             th.replace("Theta.particles", "Theta_r.particles"))
-    elif spin:
-        edit_once(tp, DEFAULT_LINE, "shearCorrection         shearRatioRoughSpheres;")
+    else:
+        edit_once(tp, TUTORIAL_LINE, "")
     t = run_steps(case, SOLVER, STEPS, [str(lib_path(FAMILY))])
     return case, t
 

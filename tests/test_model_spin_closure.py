@@ -39,7 +39,7 @@ def test_steady_shear_is_table_I_whatever_the_spin(e, mu):
     for ratio in (0.0, 0.37, 1.0, 4.2, 30.0):
         b = _spin(phi, T, gd, e, mu, d, 2500.0, ratio * T)
         for name, va in a.as_dict().items():
-            if name != "Gamma_r":
+            if name not in ("Gamma_r", "Gamma_rCoeff"):          # Θ_r's own terms
                 np.testing.assert_allclose(getattr(b, name), va, rtol=1e-12, atol=0,
                                            err_msg=f"{name} at Theta_r/T = {ratio}")
     ss = model.steady_shear(phi, e, mu, gamma_dot=gd, d=d, shearCorrection=SPIN)
@@ -119,13 +119,55 @@ def test_closure_cooling_is_the_two_temperature_ode():
     assert gas(e, mu).cooling(rho0, win[0], s_cs)[0] < 0.98 * s
 
 
+def test_defaults_are_the_pairs_table_and_the_spin_balance():
+    """Theta_r None is ρ0 T with a_R(ρ0) = 0 (Γ_r = 0 there), rotation None the pair's
+    table; several pairs at once are each their own; a given Θ_r = T differs (control)."""
+    phi = np.array([0.05, 0.2, 0.4, 0.55])
+    T, gd = np.array([1e-3, 0.01, 0.1, 1.0]), np.zeros(4)
+    for e, mu in ((0.9, 0.5), (0.7, 0.1)):
+        tab = rotation_table(e, mu)
+        rho0 = tab.balance_rho()
+        a_T, a_R = tab.factors(rho0)
+        assert abs(float(a_R)) < 1e-12 * float(a_T)     # the root of the table
+        d = model.source_terms(phi, T, gd, e, mu, 1e-3, 2500.0)
+        g = model.source_terms(phi, T, gd, e, mu, 1e-3, 2500.0, shearCorrection=SPIN,
+                               Theta_r=rho0 * T, rotation=tab)
+        np.testing.assert_allclose(d.gammaCoeff, g.gammaCoeff, rtol=1e-13, atol=0)
+        # (ρ0 T)/T and ρ0 differ by round-off, where Γ_r crosses 0
+        assert np.all(np.abs(d.Gamma_r) <= 1e-10 * d.Gamma)
+        assert np.all(np.abs(g.Gamma_r) <= 1e-10 * g.Gamma)
+        eq = model.source_terms(phi, T, gd, e, mu, 1e-3, 2500.0, Theta_r=T)
+        assert np.all(np.abs(eq.Gamma / d.Gamma - 1.0) > 1e-3)   # control: Θ_r = T
+    both = model.source_terms(np.r_[0.3, 0.3], 0.01, 0.0, np.r_[0.9, 0.7], np.r_[0.5, 0.1],
+                              1e-3, 2500.0)
+    for k, (e, mu) in enumerate(((0.9, 0.5), (0.7, 0.1))):
+        one = model.source_terms(0.3, 0.01, 0.0, e, mu, 1e-3, 2500.0)
+        assert both.gammaCoeff[k] == one.gammaCoeff and both.Gamma_r[k] == one.Gamma_r
+    # without friction the table is a_T = 1, a_R = 0 at every ratio (e = 1 included, where
+    # the quadrature's normalisation 1 − e² is 0), so the default is shearRatio there
+    for e in (0.7, 1.0):
+        t0 = rotation_table(e, 0.0)
+        assert np.all(t0.a_T == 1.0) and np.all(t0.a_R == 0.0) and t0.balance_rho() is None
+        a = model.source_terms(phi, T, gd, e, 0.0, 1e-3, 2500.0)
+        b = model.source_terms(phi, T, gd, e, 0.0, 1e-3, 2500.0, shearCorrection="shearRatio")
+        np.testing.assert_array_equal(a.gammaCoeff, b.gammaCoeff)
+    # very weak friction: a_R > 0 over the whole table (spin always lost), so Θ_r decays
+    # to the table's first node, below which the factors are constant
+    weak = rotation_table(0.5, 1e-4)
+    assert np.all(weak.a_R > 0) and weak.steady_rho() == weak.rho[0]
+    w1 = model.source_terms(0.3, 0.01, 0.0, 0.5, 1e-4, 1e-3, 2500.0)
+    w2 = model.source_terms(0.3, 0.01, 0.0, 0.5, 1e-4, 1e-3, 2500.0, Theta_r=1e-9)
+    assert w1.gammaCoeff == w2.gammaCoeff and np.isfinite(w1.gammaCoeff)
+    np.testing.assert_allclose(rotation_table(0.7, 0.0).a_T,
+                               gas(0.7, 0.0).factors(rotation_table(0.7, 0.0).rho)[0],
+                               rtol=0, atol=1e-15)
+
+
 def test_bad_input_is_refused_by_name():
     tab = rotation_table(0.9, 0.5)
     args = (0.3, 1.0, 0.0, 0.9, 0.5, 1e-3, 2500.0)
-    with pytest.raises(ValueError, match="Theta_r is required"):
-        model.source_terms(*args, shearCorrection=SPIN, rotation=tab)
-    with pytest.raises(ValueError, match="rotation = None must be"):
-        model.source_terms(*args, shearCorrection=SPIN, Theta_r=1.0)
+    with pytest.raises(ValueError, match="rotation = 'table' must be"):
+        model.source_terms(*args, shearCorrection=SPIN, Theta_r=1.0, rotation="table")
     with pytest.raises(ValueError, match="Theta_r"):
         model.source_terms(*args, shearCorrection=SPIN, Theta_r=-1.0, rotation=tab)
     with pytest.raises(ValueError, match="mu = 0.3 differs from the rotation table's mu = 0.5"):
@@ -136,12 +178,11 @@ def test_bad_input_is_refused_by_name():
                            Theta_r=1.0, rotation=tab)
     with pytest.raises(ValueError, match="rho = T_r/T must be finite"):
         tab.factors(-1.0)
-    # the steady-shear check through the RAS model does not take it (a table per (e, μ)
-    # and a Theta_r field; its closures are checked point by point instead)
+    # the steady-shear check through the RAS model refuses an unknown value by name
     from mkt.verify.steady import verify_steady_shear
-    with pytest.raises(ValueError, match="shearCorrection = 'shearRatioRoughSpheres' must "
-                                         "be one of none, shearRatio in the steady-shear"):
-        verify_steady_shear(shearCorrection=SPIN)
+    with pytest.raises(ValueError, match="shearCorrection = 'spin' must be one of none, "
+                                         "shearRatio, shearRatioRoughSpheres in the steady"):
+        verify_steady_shear(shearCorrection="spin")
     # the table is the two-temperature theory's own (ODE and closure read the same one)
     g = gas(0.9, 0.5)
     np.testing.assert_array_equal(tab.a_T, g._table[1])
@@ -164,3 +205,38 @@ def test_steady_state_of_the_source_terms_is_unique(mu, ratio):
             cross = np.nonzero(np.sign(f[1:]) != np.sign(f[:-1]))[0]
             assert len(cross) == 1, (e, phi, len(cross))
             assert x[cross[0]] < 1.0 < x[cross[0] + 1], (e, phi)
+
+
+def test_theta_r_coefficient_is_the_slope_or_the_secant_to_the_balance():
+    """Gamma_rCoeff (the Θ_r equation's implicit coefficient) is ≥ the secant
+    Γ_r/(Θ_r − ρ0 T) to the spin balance and ≥ the table's slope term, and equals one of
+    them; the slope is the interpolation's derivative inside a segment (central difference)
+    and the end segment's outside; root_R is balance_rho; 0 without the option."""
+    tab = rotation_table(0.9, 0.5)
+    rho0 = tab.balance_rho()
+    assert tab.root_R == rho0
+    r = np.array([0.0, 1e-4, 0.05, 0.3, rho0, 0.8, 3.0, 40.0, 2e3])
+    inside = (r > tab.rho[0]) & (r < tab.rho[-1])
+    h = 1e-9 * r[inside]
+    fd = (tab.factors(r[inside] + h)[1] - tab.factors(r[inside] - h)[1]) / (2 * h)
+    np.testing.assert_allclose(tab.slope_R(r[inside]), fd, rtol=1e-5)
+    s_end = tab.slope_R(np.array([0.0, 5e3]))
+    assert s_end[0] == (tab.a_R[1] - tab.a_R[0]) / (tab.rho[1] - tab.rho[0])
+    assert s_end[1] == (tab.a_R[-1] - tab.a_R[-2]) / (tab.rho[-1] - tab.rho[-2])
+    T = 0.01
+    st = model.source_terms(np.full(r.size, 0.3), T, 0.0, 0.9, 0.5, 1e-3, 2500.0,
+                            Theta_r=r * T)
+    c = st.Gamma_rCoeff
+    assert np.all(c > 0)
+    K = 2500.0 / 1e-3 * model.K(0.3, 0.9, st.g0) * np.sqrt(T)   # (ρs/d) K(e) √T
+    slope_term = K * tab.slope_R(r)
+    off = r != rho0
+    secant = st.Gamma_r[off] / (r[off] * T - rho0 * T)
+    assert np.all(c >= slope_term * (1 - 1e-12))
+    assert np.all(c[off] >= secant * (1 - 1e-12))
+    assert np.all(np.isclose(c[off], np.maximum(slope_term[off], secant), rtol=1e-12))
+    # negative control: the slope alone is below the secant somewhere (the end segment
+    # below the table, where a_R is constant)
+    assert np.any(slope_term[off] < 0.99 * secant)
+    assert np.all(model.source_terms(0.3, T, 0.0, 0.9, 0.5, 1e-3, 2500.0,
+                                     shearCorrection="shearRatio").Gamma_rCoeff == 0.0)

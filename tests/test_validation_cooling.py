@@ -203,6 +203,57 @@ def test_openfoam_0d_spin_feeding_translation_stays_positive() -> None:
     assert old[1, -1] < 0 and old[1, -2] + old_r[1, -2] > energy[0, -2]
 
 
+def _spin_from_rest(dt: float, n: int, explicit: bool = False):
+    from mkt.validation import foam_cooling as fc
+    phi = np.array(fc.PHIS)
+    th = fc.discrete_ode(fc.SPIN, phi, 0.9, 0.5, dt, n, rho0=0.0, explicit_spin_gain=explicit)
+    tr = fc.discrete_ode(fc.SPIN, phi, 0.9, 0.5, dt, n, rho0=0.0, rotational=True,
+                         explicit_spin_gain=explicit)
+    return th, tr
+
+
+def test_spin_step_never_crosses_the_spin_balance() -> None:
+    """The Θ_r step (k = max(table slope, secant to ρ0, Picard loss), docs/model.md):
+    from Θ_r = 0 (spin gained from translation, e 0.9, μ 0.5) at Δt = 10 ms, where
+    Δt k/(1.5 φ ρs) ≫ 2, every step lands between Θ_r^n and ρ0 Θ^n; it and the
+    explicit-gain map differ at first order in Δt; negative control: the explicit
+    gain of before 2026-12-24 lands at 16 ρ0 Θ^n (φ = 0.5)."""
+    from mkt.rough_spheres import rotation_table
+    rho0 = rotation_table(0.9, 0.5).balance_rho()
+    th, tr = _spin_from_rest(1e-2, 20)
+    target = rho0 * th[:-1]
+    lo, hi = np.minimum(tr[:-1], target), np.maximum(tr[:-1], target)
+    assert np.all(tr[1:] >= lo * (1 - 1e-12)) and np.all(tr[1:] <= hi * (1 + 1e-12))
+    assert np.all(tr[1] > 0.1 * rho0 * th[0])                    # it does gain spin
+    _, tr_old = _spin_from_rest(1e-2, 1, explicit=True)
+    assert np.max(tr_old[1] / (rho0 * th[0])) > 10.0
+    # both steps are first order in Δt for the same ODE: at t = 0.8 ms their difference
+    # (1.6 % in Θ_r, 0.24 % in Θ at Δt = 20 µs) falls tenfold with Δt
+    diffs = []
+    for dt, n in ((2e-5, 40), (2e-6, 400)):
+        new, old = _spin_from_rest(dt, n), _spin_from_rest(dt, n, explicit=True)
+        diffs.append([np.max(np.abs(new[i][-1] / old[i][-1] - 1)) for i in (0, 1)])
+    ratio = np.array(diffs[0]) / np.array(diffs[1])
+    assert np.all((ratio > 8) & (ratio < 12)), ratio
+
+
+@pytest.mark.openfoam
+def test_openfoam_0d_spin_from_rest_at_a_large_step() -> None:
+    """The RAS model's Θ_r step at Δt = 10 ms from Θ_r = 0 (e 0.9, μ 0.5): OpenFOAM = the
+    discrete map to 1e-9, and every step lands between Θ_r^n and ρ0 Θ^n."""
+    from mkt.rough_spheres import rotation_table
+    from mkt.validation import foam_cooling as fc
+    r = fc.check_run(fc.SPIN, 0.9, 0.5, 1e-2, 6, writes=6, rho0=0.0)
+    assert max(r["max_rel_dev"]) < 1e-9
+    tr, th = np.array(r["Theta_r_openfoam"]), np.array(r["Theta_openfoam"])
+    ref = np.array(r["Theta_r_ode"])
+    assert np.max(np.abs(tr[1:] - ref[1:]) / ref[1:]) < 1e-9
+    target = rotation_table(0.9, 0.5).balance_rho() * th[:-1]
+    lo, hi = np.minimum(tr[:-1], target), np.maximum(tr[:-1], target)
+    assert np.all(tr[1:] >= lo * (1 - 1e-9)) and np.all(tr[1:] <= hi * (1 + 1e-9))
+    assert np.all(tr[1:] > 0)
+
+
 def test_0d_cooling_refuses_a_bad_spin_ratio() -> None:
     """check_run names rho0 and its valid range before it runs anything."""
     from mkt.validation import foam_cooling as fc

@@ -31,10 +31,11 @@ def test_reduced_closures_agree_with_numpy(family, tmp_path):
     o = verify.verify_closures(family, DEFAULT, reduced=True, out=tmp_path)
     assert o.passed, o.table
     names = {r.name for r in o.results}
-    # every sub-model and every per-cell quantity of the RAS model is compared
+    # every sub-model and every per-cell quantity of the RAS model is compared (the
+    # closures over many (e, mu) with shearCorrection named; the default per pair below)
     for q in ("g0", "g0prime", "p", "pPrime", "nuInertial", "nuYield", "kappa", "Jvis",
               "Gamma", "deltaTau", "deltaGamma", "chi", "Iprime", "phic", "etas"):
-        assert f"mkt.closures.{q}" in names
+        assert f"mktShearRatio.closures.{q}" in names and f"mktShearNone.closures.{q}" in names
     for q in ("radial.ChialvoSundaresan.g0", "radial.Torquato.g0prime",
               "viscosity.GarzoDufty.nu", "conductivity.GarzoDufty.kappa",
               "pressure.GarzoDufty.coeffPrime"):
@@ -45,9 +46,10 @@ def test_reduced_closures_agree_with_numpy(family, tmp_path):
     # shearCorrection shearRatioRoughSpheres (beyond the paper): every closure of each
     # particle pair, the rotational loss included
     for e, mu in points.SPIN_PAIRS:
-        for q in ("Gamma", "gammaCoeff", "Gamma_r", "p", "shearWeight"):
+        for q in ("Gamma", "gammaCoeff", "Gamma_r", "Gamma_rCoeff", "p", "shearWeight"):
             assert f"mktSpin.closures.{q} (e={e}, mu={mu})" in names
-            # and with the table the library computes itself (RoughSpheresTable.H)
+            # and with neither keyword nor table: the library's default and its own
+            # table (RoughSpheresTable.H)
             assert f"mktSpinOwn.closures.{q} (e={e}, mu={mu})" in names
 
 
@@ -92,7 +94,7 @@ def test_a_wrong_constant_in_the_coefficient_dictionary_fails(tmp_path):
     r = run_cli("--reduced", "--family", "twoPhaseEuler", "--coeffs", str(coeffs),
                 "--out", str(tmp_path / "out"))
     assert r.returncode == 1, r.stdout + r.stderr
-    assert "mkt.closures.g0 " in r.stdout and "FAIL" in r.stdout
+    assert "mktShearRatio.closures.g0 " in r.stdout and "FAIL" in r.stdout
     # and the right dictionary passes
     good = tmp_path / "good"
     good.write_text(coefficient_dictionary(DEFAULT))

@@ -45,7 +45,7 @@ __all__ = [
     "f", "eeff", "K_prime", "psi", "M", "M_dense", "beta", "I", "I_prime", "chi", "B",
     "eta", "delta_tau", "delta_Gamma", "kappa_star", "kappa", "lambda_bulk",
     "SteadyShear", "steady_shear", "SourceTerms", "source_terms",
-    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT",
+    "SHEAR_CORRECTIONS", "SHEAR_CORRECTION_DEFAULT", "SHEAR_CORRECTION_SPIN",
     "shear_ratio", "shear_ratio_weight",
 ]
 
@@ -486,11 +486,16 @@ rotational temperature Θ_r (docs/model.md, "Unsheared states with spin")."""
 
 ShearCorrection = Literal["none", "shearRatio", "shearRatioRoughSpheres"]
 
-SHEAR_CORRECTION_DEFAULT: ShearCorrection = "shearRatio"
+SHEAR_CORRECTION_SPIN: ShearCorrection = "shearRatioRoughSpheres"
+"""The ``shearCorrection`` that carries the rotational temperature Θ_r (the one value
+that reads ``Theta_r`` and ``rotation`` of :func:`source_terms`)."""
+
+SHEAR_CORRECTION_DEFAULT: ShearCorrection = SHEAR_CORRECTION_SPIN
 """The default of ``shearCorrection`` in :func:`source_terms` and :func:`steady_shear`
 (the C++ default is the same word, ChialvoSundaresanCoeffs; docs/model.md): Table I
 exactly in steady simple shear, and the one the homogeneous-cooling validation
-supports (docs/validation.md). ``"none"`` is the paper as printed."""
+supports (within 15 % of DEM at all 36 points; docs/validation.md). ``"none"`` is the
+paper as printed."""
 
 
 def _check_shear_correction(shearCorrection: str) -> None:
@@ -785,8 +790,11 @@ class SourceTerms:
     ρs ν 2 dev(D)); kappa in kg/(m s) (already multiplied by δλ); the rest
     dimensionless. ``phi_e`` is the floored volume fraction the closures used.
     ``Gamma_r`` is the rotational temperature's loss (shearRatioRoughSpheres; 0
-    otherwise); ``delta_Gamma`` is shearRatio's δΓ whatever the option (with
-    shearRatioRoughSpheres Γ ≠ (ρs/d) K′ δΓ T^(3/2) where w < 1).
+    otherwise), ``Gamma_rCoeff`` (kg/(m³ s)) the coefficient of Θ_r with which the Θ_r
+    equation takes Γ_r implicitly: (ρs/d) K a′ T^½, a′ the larger of the table's segment
+    slope d a_R/dρ (the end segment's beyond the table) and the secant a_R/(ρ − ρ0) to
+    the spin balance ρ0 (0 otherwise); ``delta_Gamma`` is shearRatio's δΓ whatever the
+    option (with shearRatioRoughSpheres Γ ≠ (ρs/d) K′ δΓ T^(3/2) where w < 1).
     """
 
     phi_e: Array
@@ -820,28 +828,68 @@ class SourceTerms:
     phic: Array
     etas: Array
     Gamma_r: Array
+    Gamma_rCoeff: Array
 
     def as_dict(self) -> dict[str, Array]:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
 def _check_rotation(rotation: Any, Theta_r: ArrayLike | None, e: Array,
-                    mu: Array) -> Array:
-    """Θ_r and the rotation table of ``shearCorrection shearRatioRoughSpheres``: both
-    given, Θ_r ≥ 0, the table made for the particles' e and μ (one pair)."""
+                    mu: Array) -> Array | None:
+    """The inputs of ``shearCorrection shearRatioRoughSpheres``: a given ``rotation``
+    is a RotationTable made for the particles' e and μ (one pair); a given ``Theta_r``
+    is ≥ 0 (returned as an array; None stays None)."""
     from .rough_spheres import RotationTable
-    if Theta_r is None:
-        raise ValueError("Theta_r is required with shearCorrection shearRatioRoughSpheres "
-                         "(the rotational temperature, m²/s², >= 0)")
-    if not isinstance(rotation, RotationTable):
-        raise ValueError(f"rotation = {rotation!r} must be a mkt.rough_spheres.RotationTable "
-                         "with shearCorrection shearRatioRoughSpheres "
-                         "(mkt.rough_spheres.rotation_table(e, mu))")
-    for name, v, t in (("e", e, rotation.e), ("mu", mu, rotation.mu)):
-        if np.any(v != t):
-            raise ValueError(f"{name} = {_first(v, v != t)!r} differs from the rotation "
-                             f"table's {name} = {t!r}: valid is the table's particle pair")
-    return _check_nonnegative("Theta_r", Theta_r)
+    if rotation is not None:
+        if not isinstance(rotation, RotationTable):
+            raise ValueError(f"rotation = {rotation!r} must be a "
+                             "mkt.rough_spheres.RotationTable with shearCorrection "
+                             "shearRatioRoughSpheres (mkt.rough_spheres.rotation_table(e, "
+                             "mu)), or None for the table of each state's (e, mu)")
+        for name, v, t in (("e", e, rotation.e), ("mu", mu, rotation.mu)):
+            if np.any(v != t):
+                raise ValueError(f"{name} = {_first(v, v != t)!r} differs from the rotation "
+                                 f"table's {name} = {t!r}: valid is the table's particle pair")
+    return None if Theta_r is None else _check_nonnegative("Theta_r", Theta_r)
+
+
+def _spin_factors(rotation: Any, Tr: Array | None, T: Array, e: Array,
+                  mu: Array) -> tuple[Array, Array, Array]:
+    """(a_T, a_R, a′) at ρ = Θ_r/T of every state (broadcast arrays); a′ is the larger
+    of the table's segment slope and the secant a_R/(ρ − ρ0) to its spin balance (the
+    Θ_r equation's implicit coefficient, :class:`SourceTerms` ``Gamma_rCoeff``).
+
+    The table is ``rotation``, or for ``rotation`` None the cached
+    :func:`mkt.rough_spheres.rotation_table` of each state's (e, μ) pair (~0.4 s per new
+    pair; none needed at μ = 0, where a_T ≡ 1 and a_R ≡ 0 exactly). Θ_r None is ρ0 T
+    with ρ0 of :meth:`~mkt.rough_spheres.RotationTable.steady_rho`: the spin balance
+    a_R(ρ0) = 0 where the pair has one (1 without friction; a table end for very weak
+    friction), the value Θ_r settles at in a steady flow without gas and convection.
+    """
+    from .rough_spheres import rotation_table
+    aT = np.empty_like(T)
+    aR = np.empty_like(T)
+    dR = np.empty_like(T)
+    pairs = {(float(ei), float(mi)) for ei, mi in zip(e.ravel(), mu.ravel())}
+    for ep, mp in pairs:
+        sel = (e == ep) & (mu == mp)
+        if rotation is None and mp == 0.0:
+            aT[sel], aR[sel], dR[sel] = 1.0, 0.0, 0.0   # the table without friction
+            continue
+        tab = rotation if rotation is not None else rotation_table(ep, mp)
+        if Tr is None:
+            ratio = np.full(int(np.count_nonzero(sel)), tab.steady_rho())
+        else:
+            ratio = Tr[sel] / np.maximum(T[sel], VSMALL)
+        a_T, a_R = tab.factors(ratio)
+        slope = tab.slope_R(ratio)
+        rho0 = tab.root_R
+        if rho0 is not None and rho0 > 0:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                slope = np.where(ratio != rho0,
+                                 np.maximum(slope, a_R / (ratio - rho0)), slope)
+        aT[sel], aR[sel], dR[sel] = a_T, a_R, slope
+    return aT, aR, dR
 
 
 def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLike,
@@ -876,7 +924,10 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     Θ_r (``Theta_r``, m²/s²) obeying (3/2) φ ρs DΘ_r/Dt = −Gamma_r with
     Gamma_r = (ρs/d) K(e) a_R(Θ_r/T) T^(3/2) (W/m³; negative where spin is gained).
     a_T, a_R come from ``rotation`` (:func:`mkt.rough_spheres.rotation_table` of the
-    particles' e and μ). w = 1, hence steady simple shear, is Table I exactly; at w = 0
+    particles' e and μ; None: that table of each state's (e, μ) pair, cached, ~0.4 s per
+    new pair). ``Theta_r`` None is the spin balance ρ0 T, a_R(ρ0) = 0 (ρ0 = 1 at
+    μ = 0; :meth:`mkt.rough_spheres.RotationTable.steady_rho`), where Θ_r settles in a
+    steady flow without gas. w = 1, hence steady simple shear, is Table I exactly; at w = 0
     it is the theory of docs/validation.md §1.8 with Torquato's g0. Other values
     return Gamma_r = 0.
     """
@@ -887,14 +938,16 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     ee = _check_e(e)
     m = params.check_mu(mu)
     _check_e_mu(ee, m)
-    spin = shearCorrection == "shearRatioRoughSpheres"
-    Tr = _check_rotation(rotation, Theta_r, ee, m) if spin else np.zeros(())
+    spin = shearCorrection == SHEAR_CORRECTION_SPIN
+    Tr = _check_rotation(rotation, Theta_r, ee, m) if spin else None
     Tv = _check_nonnegative("T", T)
     gd = _check_nonnegative("gamma_dot", gamma_dot)
     dd = _check_positive("d", d)
     rs = _check_positive("rho_s", rho_s)
     p0 = _check_phi(phi, None, regularised=True)
-    p0, Tv, gd, ee, m, dd, rs, Tr = np.broadcast_arrays(p0, Tv, gd, ee, m, dd, rs, Tr)
+    p0, Tv, gd, ee, m, dd, rs, Trb = np.broadcast_arrays(
+        p0, Tv, gd, ee, m, dd, rs, np.zeros(()) if Tr is None else Tr)
+    Tr = None if Tr is None else Trb
 
     pe = np.maximum(p0, params.phiMin)
     phic = params.interpolate(params.phicTable, m)
@@ -940,13 +993,15 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
     sqrtT = np.sqrt(Tv)
     gammaCoeff = (rs / dd) * Kp * dGam * sqrtT
     Gamma_r = np.zeros_like(Tv)
+    Gamma_rCoeff = np.zeros_like(Tv)
     if spin:
         assert w is not None
-        aT, aR = rotation.factors(Tr / np.maximum(Tv, VSMALL))
+        aT, aR, dR = _spin_factors(rotation, Tr, Tv, ee, m)
         Ks = _K(pe, g, ee)                     # K of Eq. (6): the real e, the blended g0
         Km = Kp * dGam - (1.0 - w) * (Kp - Ks * aT)
         gammaCoeff = np.where(w < 1.0, (rs / dd) * Km * sqrtT, gammaCoeff)  # Table I at w = 1
         Gamma_r = (rs / dd) * Ks * aR * Tv * sqrtT
+        Gamma_rCoeff = (rs / dd) * Ks * dR * sqrtT       # Θ_r equation's implicit part
     dlam = dtau if conductivityCorrection == "deltaTau" else 1.0
     kap = kappa(pe, ee, g, Tv, dd, rs) * dlam
     return SourceTerms(
@@ -956,4 +1011,4 @@ def source_terms(phi: ArrayLike, T: ArrayLike, gamma_dot: ArrayLike, e: ArrayLik
         lambda_=lambda_bulk(pe, ee, g, Tv, dd), kappa=kap, Jvis=tau_i * gd,
         Gamma=gammaCoeff * Tv, gammaCoeff=gammaCoeff, delta_tau=dtau, delta_Gamma=dGam,
         chi=ch, Iprime=Ip, beta=bt, B=Bv, M=Ms, KprimeM=KpM, Kprime=Kp, J=Jv, psi=ps,
-        eeff=ef, phic=phic, etas=etas, Gamma_r=Gamma_r)
+        eeff=ef, phic=phic, etas=etas, Gamma_r=Gamma_r, Gamma_rCoeff=Gamma_rCoeff)

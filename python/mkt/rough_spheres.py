@@ -219,8 +219,7 @@ class FrictionalGas:
     @cached_property
     def _table(self) -> tuple[Array, Array, Array]:
         """(ρ, a_T, a_R) on the grid the ODE interpolates (computed once per gas)."""
-        grid = np.geomspace(1e-3, 1e3, 240)
-        return (grid, *self.factors(grid))
+        return (RHO_GRID, *self.factors(RHO_GRID))
 
     def _solve(self, rho0: float, s_gd: float, t_end: float | None,
                events: tuple[float, float] | None = None):
@@ -276,6 +275,18 @@ class RotationTable:
             raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
         return np.interp(r, self.rho, self.a_T), np.interp(r, self.rho, self.a_R)
 
+    def slope_R(self, rho: ArrayLike) -> Array:
+        """d a_R/dρ at ρ ≥ 0 (any shape): the slope of the table's segment
+        ρ_j ≤ ρ < ρ_(j+1), the end segment's outside the table (where a_R itself is the
+        end value). The coefficient the Θ_r equation is linearised with (any ≥ 0 is
+        consistent; ChialvoSundaresanClosures.H ``segmentSlope``, same operation order)."""
+        r = np.asarray(rho, dtype=float)
+        if np.any(~np.isfinite(r)) or np.any(r < 0):
+            raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
+        x, y = self.rho, self.a_R
+        j = np.clip(np.searchsorted(x, r, side="right") - 1, 0, x.size - 2)
+        return (y[j + 1] - y[j]) / (x[j + 1] - x[j])
+
     def balance_rho(self) -> float | None:
         """ρ0 with a_R(ρ0) = 0 on the table's interpolation: Θ_r/Θ where collisions
         neither gain nor lose spin, the value the closure's Θ_r equation settles at in a
@@ -284,18 +295,56 @@ class RotationTable:
         Raises ValueError where a_R keeps one sign over the whole table."""
         if not np.any(self.a_R != 0.0):
             return None
-        k = np.nonzero((self.a_R[:-1] <= 0.0) & (self.a_R[1:] > 0.0))[0]
-        if k.size == 0:
+        rho = self.root_R
+        if rho is None:
             raise ValueError(f"rotationTable e = {self.e}, mu = {self.mu}: a_R keeps one sign "
                              f"over rho {self.rho[0]:g}..{self.rho[-1]:g}: no spin balance")
+        return rho
+
+    @cached_property
+    def root_R(self) -> float | None:
+        """The root of a_R's interpolation in the first segment with a_R_j ≤ 0 < a_R_(j+1),
+        None where there is none (ChialvoSundaresanClosures.H ``balanceRho``, same
+        operation order)."""
+        k = np.nonzero((self.a_R[:-1] <= 0.0) & (self.a_R[1:] > 0.0))[0]
+        if k.size == 0:
+            return None
         j = int(k[0])
         r0, r1, a0, a1 = self.rho[j], self.rho[j + 1], self.a_R[j], self.a_R[j + 1]
         return float(r0 - a0 * (r1 - r0) / (a1 - a0))
+
+    def steady_rho(self) -> float:
+        """Θ_r/Θ that the closure's Θ_r equation without gas and convection settles at
+        at fixed Θ (the default Θ_r of :func:`mkt.model.source_terms`):
+        :meth:`balance_rho` where a_R changes sign; 1 without friction (a_R ≡ 0: any
+        ratio, equipartition taken); where a_R keeps one sign over the table (weak
+        friction), the table's end it drives the ratio to — the first node where
+        a_R > 0 (spin decays), the last where a_R < 0 (spin grows) — beyond which the
+        table's factors are constant."""
+        if not np.any(self.a_R != 0.0):
+            return 1.0
+        if np.all(self.a_R >= 0.0):
+            return float(self.rho[0])
+        if np.all(self.a_R <= 0.0):
+            return float(self.rho[-1])
+        rho = self.balance_rho()
+        assert rho is not None
+        return rho
+
+
+RHO_GRID = np.geomspace(1e-3, 1e3, 240)
+"""The ρ = T_r/T nodes of the rotation tables (RoughSpheresTable.H: the same nodes)."""
 
 
 @lru_cache(maxsize=64)
 def rotation_table(e: float, mu: float, kt_over_kn: float = KT_OVER_KN) -> RotationTable:
     """The :class:`RotationTable` of the calibration's contact law at (e, μ, kt/kn), from
     :func:`gas` (nothing fitted; cached)."""
+    if mu == 0.0:
+        # no tangential impulse: a_T = 1, a_R = 0 at every ρ, the quadrature's values
+        # for e < 1, set directly so that e = 1 (norm 1 − e² = 0) is no 0/0
+        # (RoughSpheresTable.H does the same)
+        return RotationTable(float(e), 0.0, float(kt_over_kn), RHO_GRID,
+                             np.ones_like(RHO_GRID), np.zeros_like(RHO_GRID))
     grid, aT, aR = gas(e, mu, kt_over_kn)._table
     return RotationTable(float(e), float(mu), float(kt_over_kn), grid, aT, aR)

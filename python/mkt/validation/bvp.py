@@ -64,8 +64,9 @@ from scipy.integrate import solve_bvp
 
 from .. import model, stock
 from .materials import (  # noqa: F401  (re-exported: the BVP's materials and local closures)
-    REPO, VARIANTS, Array, Local, Material, NoSolution, Variant, _H, _source_terms, eta_min,
-    gamma_dot_from_tau, local, material, phi_from_p, phi_gamma_dot_from_p_tau, shear_ratio)
+    MODELS, RECORD_MODELS, REPO, SPIN_MODELS, VARIANTS, Array, Local, Material, NoSolution,
+    Variant, _H, _source_terms, eta_min, gamma_dot_from_tau, local, material, phi_from_p,
+    phi_gamma_dot_from_p_tau, shear_correction, shear_ratio)
 
 __all__ = ["Material", "material", "Local", "local", "phi_from_p", "gamma_dot_from_tau",
            "phi_gamma_dot_from_p_tau", "eta_min", "shear_ratio", "Profile", "couette",

@@ -64,7 +64,7 @@ from .records import Record
 CASE = "cooling"
 MODELS = ("paper", "refit", "stock", "GD", "GD_eeff", "shearRatio")   # closures: s*(φ, e, μ)
 ROUGH = "roughSpheres"          # the two-temperature theory: s* of a run (its window)
-SPIN = "shearRatioRoughSpheres"  # the closure with a transported Θ_r: s* of a run
+SPIN = model.SHEAR_CORRECTION_SPIN  # the closure with a transported Θ_r: s* of a run
 SPIN_RTOL = 1e-8                 # its ODE's rtol: s* within 2e-6 of rtol 1e-10, 5x faster
 ALL_MODELS = (*MODELS, ROUGH, SPIN)
 REFIT_FILE = REPO_ROOT / "dem_calibration" / "fit" / "params.json"

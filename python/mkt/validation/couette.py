@@ -57,14 +57,9 @@ REPO = bvp.REPO
 DATA_DIR = REPO / "dem_calibration" / "data" / "validation" / "couette"
 FIGURE_DIR = REPO / "docs" / "figures" / "validation"
 CONVERGENCE = Path(__file__).resolve().parent / "cases" / "couette1D" / "convergence.json"
-MODELS = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
-"""The models drawn in the figures."""
-SPIN_MODELS = ("shearRatioRoughSpheres", "refit-shearRatioRoughSpheres")
-"""``shearCorrection shearRatioRoughSpheres`` (Θ_r at its spin balance in these steady
-layers, :attr:`materials.Material.rho_r`): in the records and the checks, not drawn (where
-r = 1 they are Table I, so their curves are the shearRatio ones)."""
-RECORD_MODELS = MODELS + SPIN_MODELS
-"""The models of the records (``mkt validate report --json``)."""
+MODELS, SPIN_MODELS, RECORD_MODELS = bvp.MODELS, bvp.SPIN_MODELS, bvp.RECORD_MODELS
+"""The variants drawn, those only in the records and checks, and all recorded
+(:mod:`mkt.validation.materials`)."""
 COLOURS = {"paper": "C0", "refit": "C1", "stock": "C2", "shearRatio": "C5",
            "refit-shearRatio": "C6"}
 """Line colours per model (shearRatio as in the cooling figures)."""

@@ -141,7 +141,7 @@ RAS
         equilibrium             off;
         ThetaPressureGradient   {'on' if c.theta_pressure_gradient else 'off'};
         conductivityCorrection  none;
-        shearCorrection         {bvp.material(c.variant, c.e, c.mu).shearCorrection};
+        shearCorrection         {bvp.shear_correction(c.variant)};
         residualAlpha           1e-4;
         maxNut                  1000;
         frictionalStressModel   none;

@@ -28,11 +28,15 @@ spin") carries the rotational temperature Θ_r, started at Θ_r0 = RHO0_SPIN Θ0
 step in the RAS model (ChialvoSundaresanModel::solveThetaR) is, with Gamma_r of the
 closures at (Θ^n, Θ_r^n),
 
-    1.5 φ ρs (Θ_r^{n+1} − Θ_r^n)/Δt = −(L + 10 K) Θ_r^{n+1} − min(Gamma_r, 0),
-    L = max(Gamma_r, 0)/(Θ_r^n + 1e-6)
+    1.5 φ ρs (Θ_r^{n+1} − Θ_r^n)/Δt = −(k + 10 K) Θ_r^{n+1} + k Θ_r^n − Gamma_r,
+    k = max(Gamma_rCoeff, max(Gamma_r, 0)/(Θ_r^n + 1e-6))
 
-(a loss implicit, a gain explicit; 10 K the gas damping of spin, docs/model.md), and
-Θ's gammaCoeff takes Θ_r^n; the discrete map :func:`discrete_ode` replicates both.
+(Gamma_r linearised about Θ_r^n with the larger of the table's slope, the secant to
+the spin balance ρ0 and the Picard loss coefficient: k ≥ 0, and a step moves Θ_r
+towards ρ0 Θ without crossing it at any Δt; until
+2026-12-24 the gain was explicit, ``explicit_spin_gain``; 10 K the gas damping of spin,
+docs/model.md), and Θ's gammaCoeff takes Θ_r^n; the discrete map :func:`discrete_ode`
+replicates both.
 
 Drag-only relaxation: e = 1, μ = 0 (no dissipation in either model) and μg = 1e-3 Pa s:
 Θ = Θ0 exp(−2 K t/(φ ρs)) = Θ0 exp(−36 μg t/(ρs d²)), the same for every φ.
@@ -83,7 +87,7 @@ def drag_K(phi: np.ndarray | float, mu_gas: float) -> np.ndarray:
     return 18.0 * mu_gas * np.asarray(phi, dtype=float) / D ** 2
 
 
-SPIN = "shearRatioRoughSpheres"
+SPIN = model.SHEAR_CORRECTION_SPIN
 RHO0_SPIN = 1.0                  # Θ_r0/Θ0 of the spin runs (equipartition, as the DEM)
 THETA_SMALL = 1e-6               # the RAS model's ThetaSmall [m²/s²]
 
@@ -96,8 +100,9 @@ def gamma_coeff(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: flo
 
 
 def _closures(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float,
-              theta_r: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """(gammaCoeff, Gamma_r) of model ``name`` at γ̇ = 0."""
+              theta_r: np.ndarray | None = None
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(gammaCoeff, Gamma_r, Gamma_rCoeff) of model ``name`` at γ̇ = 0."""
     from .cooling import STOCK_ALPHA_MAX, params_for
     phi = np.asarray(phi, dtype=float)
     theta = np.asarray(theta, dtype=float)
@@ -109,10 +114,11 @@ def _closures(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float
         st = model.source_terms(phi, theta, 0.0, e, mu, D, RHO_S,
                                 params_for("refit" if name == "refit" else "paper"),
                                 shearCorrection=SHEAR_CORRECTION[name], **spin)
-        return np.asarray(st.gammaCoeff), np.asarray(st.Gamma_r)
+        return np.asarray(st.gammaCoeff), np.asarray(st.Gamma_r), np.asarray(st.Gamma_rCoeff)
     if name == "stock":
         g = stock.g0_SinclairJackson(phi, STOCK_ALPHA_MAX)
-        return RHO_S / D * model.K(phi, e, g) * np.sqrt(theta), np.zeros_like(phi)
+        return (RHO_S / D * model.K(phi, e, g) * np.sqrt(theta), np.zeros_like(phi),
+                np.zeros_like(phi))
     raise ValueError(f"model = {name!r} is unknown: valid are paper, refit, shearRatio, "
                      f"{SPIN}, stock")
 
@@ -120,11 +126,15 @@ def _closures(name: str, phi: np.ndarray, theta: np.ndarray, e: float, mu: float
 def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: int,
                  mu_gas: float = MU_GAS, theta0: float = THETA0, *,
                  rotational: bool = False, rho0: float = RHO0_SPIN,
-                 implicit_gain: bool = False) -> np.ndarray:
+                 implicit_gain: bool = False, explicit_spin_gain: bool = False
+                 ) -> np.ndarray:
     """Θ after each of n Euler-implicit steps (lagged gammaCoeff), shape (n + 1, len(phi));
     with ``rotational`` (shearRatioRoughSpheres only) Θ_r instead, stepped as the module
     doc says, from Θ_r0 = rho0 Θ0. ``implicit_gain``: a negative gammaCoeff implicit too
-    (the Sp(−gammaCoeff) the RAS model had before 2026-12-24; a negative control)."""
+    (the Sp(−gammaCoeff) the RAS model had before 2026-12-24; a negative control).
+    ``explicit_spin_gain``: Θ_r's loss implicit (Picard) and its gain explicit, the step
+    the RAS model had until 2026-12-24 (a negative control: it overshoots the spin
+    balance where Δt ∂Γ_r/∂Θ_r / (1.5 φ ρs) > 2)."""
     phi = np.asarray(phi, dtype=float)
     out = np.empty((n + 1, len(phi)))
     th = np.full(len(phi), theta0)
@@ -133,16 +143,22 @@ def discrete_ode(name: str, phi: np.ndarray, e: float, mu: float, dt: float, n: 
     K = drag_K(phi, mu_gas)
     c = 1.5 * phi * RHO_S
     for k in range(n):
-        gc, gr = _closures(name, phi, th, e, mu, tr if name == SPIN else None)
+        gc, gr, grp = _closures(name, phi, th, e, mu, tr if name == SPIN else None)
         if implicit_gain:
             th = th / (1.0 + dt * (gc + 3.0 * K) / c)
         else:
             th = (th - dt * np.minimum(gc, 0.0) * th / c) \
                 / (1.0 + dt * (np.maximum(gc, 0.0) + 3.0 * K) / c)
-        if name == SPIN:
+        if name == SPIN and explicit_spin_gain:
             loss = np.maximum(gr, 0.0) / (tr + THETA_SMALL)
             tr = np.maximum((tr - dt * np.minimum(gr, 0.0) / c)
                             / (1.0 + dt * (loss + 10.0 * K) / c), 0.0)
+        elif name == SPIN:
+            # Γ_r linearised about Θ_r^n with k = max(∂Γ_r/∂Θ_r, Picard loss) implicit
+            # (ChialvoSundaresanModel::solveThetaR)
+            kr = np.maximum(grp, np.maximum(gr, 0.0) / (tr + THETA_SMALL))
+            tr = np.maximum((tr + dt * (kr * tr - gr) / c)
+                            / (1.0 + dt * (kr + 10.0 * K) / c), 0.0)
         out[k + 1] = tr if rotational else th
     return out
 
@@ -295,7 +311,9 @@ def check_run(name: str, e: float, mu: float, dt: float, n: int, *,
                              rho0=rho0)[idx]
         out["Theta_r_openfoam"] = of["Theta_r"].tolist()
         out["Theta_r_ode"] = ref_r.tolist()
-        out["max_rel_dev_Theta_r"] = (np.abs(of["Theta_r"] - ref_r) / ref_r).max(0).tolist()
+        dr = np.abs(of["Theta_r"] - ref_r)        # relative where Θ_r > 0 (rho0 = 0 starts at 0)
+        rel_r = np.divide(dr, ref_r, out=np.where(dr == 0, 0.0, np.inf), where=ref_r > 0)
+        out["max_rel_dev_Theta_r"] = rel_r.max(0).tolist()
     if gc.max() > 0:
         t_end = float(of["t"][-1])
         s = (of["Theta"][-1] ** -0.5 - THETA0 ** -0.5) / t_end       # 1/m

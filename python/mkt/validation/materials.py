@@ -17,6 +17,7 @@ boundary-value problems of :mod:`mkt.validation.bvp`. Units SI.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -34,14 +35,23 @@ Variant = Literal["paper", "refit", "stock", "shearRatio", "refit-shearRatio",
                   "shearRatioRoughSpheres", "refit-shearRatioRoughSpheres"]
 VARIANTS: tuple[str, ...] = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio",
                              "shearRatioRoughSpheres", "refit-shearRatioRoughSpheres")
-SPIN = "shearRatioRoughSpheres"
+SPIN = model.SHEAR_CORRECTION_SPIN
+MODELS: tuple[str, ...] = ("paper", "refit", "stock", "shearRatio", "refit-shearRatio")
+"""The variants drawn in the chute and Couette figures."""
+SPIN_MODELS: tuple[str, ...] = (SPIN, f"refit-{SPIN}")
+"""``shearCorrection shearRatioRoughSpheres`` (Θ_r at its spin balance in steady 1-D
+layers, :attr:`Material.rho_r`): in the chute and Couette records and checks, not drawn
+(where r = 1 they are Table I, so their curves are the shearRatio ones)."""
+RECORD_MODELS: tuple[str, ...] = MODELS + SPIN_MODELS
+"""The variants of the chute and Couette records (``mkt validate report --json``)."""
 
 REPO = Path(__file__).resolve().parents[3]
 REFIT_PATH = REPO / "dem_calibration" / "fit" / "params.json"
 
 __all__ = ["NoSolution", "Material", "material", "Local", "local", "phi_from_p",
            "gamma_dot_from_tau", "phi_gamma_dot_from_p_tau", "eta_min", "shear_ratio",
-           "VARIANTS", "Variant", "SPIN"]
+           "VARIANTS", "Variant", "SPIN", "MODELS", "SPIN_MODELS", "RECORD_MODELS",
+           "shear_correction"]
 
 
 class NoSolution(ValueError):
@@ -82,10 +92,10 @@ class Material:
     def rho_r(self) -> float:
         """Θ_r/Θ of the ``shearRatioRoughSpheres`` variants in a steady 1-D flow: the spin
         balance a_R = 0 of the particles' rotation table
-        (:meth:`mkt.rough_spheres.RotationTable.balance_rho`; 1 without friction, where
-        a_R ≡ 0 and a_T = 1 at every ratio)."""
-        rho = rough_spheres.rotation_table(self.e, self.mu).balance_rho()
-        return 1.0 if rho is None else rho
+        (:meth:`mkt.rough_spheres.RotationTable.steady_rho`; 1 without friction, where
+        a_R ≡ 0 and a_T = 1 at every ratio), as :func:`mkt.model.source_terms` takes by
+        default."""
+        return _steady_rho(self.e, self.mu)
 
     @property
     def phic(self) -> float:
@@ -93,6 +103,21 @@ class Material:
         if self.variant == "stock":
             return 1.0
         return float(self.params.phic(self.mu))
+
+
+@functools.lru_cache(maxsize=64)
+def _steady_rho(e: float, mu: float) -> float:
+    """:attr:`Material.rho_r` of the particles (e, μ), computed once per pair."""
+    return rough_spheres.rotation_table(e, mu).steady_rho()
+
+
+def shear_correction(variant: str) -> str:
+    """The ``shearCorrection`` of ``variant`` (:data:`VARIANTS`): its suffix, else
+    ``"none"`` (paper, refit: Table I; stock has no such keyword)."""
+    if variant not in VARIANTS:
+        raise ValueError(f"variant = {variant!r} must be one of {VARIANTS}")
+    return SPIN if variant.endswith(SPIN) else \
+        "shearRatio" if variant.endswith("shearRatio") else "none"
 
 
 def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 2500.0, *,
@@ -127,10 +152,8 @@ def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 
         p = params_mod.load(params_path or REFIT_PATH)
     if variant != "stock":
         p.check_mu(mu)
-    sc = SPIN if variant.endswith(SPIN) else \
-        "shearRatio" if variant.endswith("shearRatio") else "none"
     return Material(variant, float(e), float(mu), float(d), float(rho_s), p,
-                    conductivityCorrection, sc)
+                    conductivityCorrection, shear_correction(variant))
 
 
 @dataclass(frozen=True)

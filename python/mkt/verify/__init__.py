@@ -50,9 +50,9 @@ STOCK_ALPHA_MIN_FRICTION = 0.5
 STOCK_HS_L = 5e-4
 SHEAR_CORRECTION_DEFAULT: str = model.SHEAR_CORRECTION_DEFAULT
 """The default of shearCorrection of the NumPy reference (``mkt.model.source_terms``):
-the reference of the sets that do not write the keyword, so the C++ default
-(ChialvoSundaresanClosures::shearCorrectionDefault, ChialvoSundaresanClosures.H) must
-be the same or the check fails."""
+the reference of the closures set that does not write the keyword (``mktSpinOwn``),
+so the C++ default (ChialvoSundaresanClosures::shearCorrectionDefault,
+ChialvoSundaresanClosures.H) must be the same or the check fails."""
 
 
 @dataclass
@@ -121,7 +121,7 @@ def _mkt_model_sets(params: Parameters, coeffs_file: Path | None) -> str:
         granularPressureModels  (GarzoDufty);
         viscosityModels         (GarzoDufty);
         conductivityModels      (GarzoDufty);
-        closures                yes;
+        closures                no;
         conductivityCorrection  none;
         ChialvoSundaresanCoeffs
         {{
@@ -138,6 +138,7 @@ def _mkt_model_sets(params: Parameters, coeffs_file: Path | None) -> str:
         {{
 {body}
             mu 0;
+            shearCorrection shearRatio;
         }}
     }}
     mktShearRatio
@@ -207,15 +208,18 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
     pts = pts_mod.model_point_set(params, reduced=reduced)
     with tempfile.TemporaryDirectory(prefix="mkt-verify-", dir=workdir) as tmp:
         cpp = _evaluate(family, pts, _mkt_model_sets(params, coeffs_file), Path(tmp))
-    ref = refs.mkt_references(pts, params, "mkt", "none", submodels=True,
-                              shearCorrection=SHEAR_CORRECTION_DEFAULT)
+    # the sub-models (no shearCorrection: g0 of Eq. 31 whatever the default)
+    ref = {k: v for k, v in refs.mkt_references(pts, params, "mkt", "none", submodels=True,
+                                                shearCorrection="none").items()
+           if not k.startswith("mkt.closures.")}
     ref.update({k: v for k, v in refs.mkt_references(pts, params, "mktDeltaTau", "deltaTau",
                                                       submodels=False,
-                                                      shearCorrection=SHEAR_CORRECTION_DEFAULT
+                                                      shearCorrection="shearRatio"
                                                       ).items()
                 if k.startswith("mktDeltaTau.closures.kappa")})
     # shearCorrection (beyond the paper) set explicitly, each value against its
-    # reference: every closure of the RAS model
+    # reference: every closure of the RAS model. These states span many (e, mu);
+    # the default (shearRatioRoughSpheres, one table per pair) is checked below
     for prefix, sc in (("mktShearRatio", "shearRatio"), ("mktShearNone", "none")):
         ref.update({k: v for k, v in refs.mkt_references(pts, params, prefix, "none",
                                                           submodels=False,
@@ -230,14 +234,16 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
         n_spin += len(sp)
         with tempfile.TemporaryDirectory(prefix="mkt-verify-", dir=workdir) as tmp:
             c2 = _evaluate(family, sp, _spin_model_set(params, coeffs_file, e, mu), Path(tmp))
-        tab = rotation_table(e, mu)
-        # one reference for both sets (the table given, and the library's own)
+        # mktSpin: the keyword and the table given; mktSpinOwn: neither, so the C++
+        # default against the NumPy default (its table of the pair, the same numbers)
         r2 = {k: v for k, v in refs.mkt_references(
             sp, params, "mktSpin", "none", submodels=False,
-            shearCorrection="shearRatioRoughSpheres", rotation=tab).items()
-            if k.startswith("mktSpin.") or k == "in.Theta_r"}
-        r2.update({"mktSpinOwn" + k[len("mktSpin"):]: v for k, v in r2.items()
-                   if k.startswith("mktSpin.")})
+            shearCorrection=model.SHEAR_CORRECTION_SPIN, rotation=rotation_table(e, mu)
+            ).items() if k.startswith("mktSpin.") or k == "in.Theta_r"}
+        r2.update({k: v for k, v in refs.mkt_references(
+            sp, params, "mktSpinOwn", "none", submodels=False,
+            shearCorrection=SHEAR_CORRECTION_DEFAULT).items()
+            if k.startswith("mktSpinOwn.")})
         res2, _ = cmp.compare(c2, r2)
         for r in res2:
             r.name = f"{r.name} (e={e}, mu={mu})"
@@ -250,8 +256,9 @@ def verify_closures(family: str = "twoPhaseEuler", params: Parameters = params_m
 
 def _spin_model_set(params: Parameters, coeffs_file: Path | None, e: float, mu: float) -> str:
     """The model sets of shearCorrection shearRatioRoughSpheres for one particle pair:
-    ``mktSpin`` with the rotationTable of `mkt tables --rotation`, ``mktSpinOwn`` without
-    (the library computes it from the contact law, RoughSpheresTable.H)."""
+    ``mktSpin`` with the keyword and the rotationTable of `mkt tables --rotation`,
+    ``mktSpinOwn`` with neither: the library's default shearCorrection, and the table the
+    library computes from the contact law (RoughSpheresTable.H)."""
     body = _indent(_coeffs_body(params, coeffs_file), 8)
     table = _indent(rotation_table_entry(e, mu), 12)
     return f"""\
@@ -264,7 +271,6 @@ def _spin_model_set(params: Parameters, coeffs_file: Path | None, e: float, mu: 
         {{
 {body}
             mu 0;
-            shearCorrection shearRatioRoughSpheres;
         }}
     }}
     mktSpin

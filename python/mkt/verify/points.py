@@ -160,7 +160,8 @@ def _shear_ratio_rows(params: Parameters, phis, es, mu: float, dr, reduced: bool
         return []
     phi, gd1, r, e, d, rho = (np.array([k[i] for k in keys], dtype=np.float64)
                               for i in range(6))
-    M = model.source_terms(phi, 0.0, 0.0, e, mu, d, rho, params).M
+    M = model.source_terms(phi, 0.0, 0.0, e, mu, d, rho, params,
+                           shearCorrection="shearRatio").M
     T = M * (gd1 * d) ** 2
     return [(k[0], float(Ti), k[2] * k[1], k[3], mu, k[4], k[5], f"{k[6]}, r={k[2]:g}")
             for k, Ti in zip(keys, T)]

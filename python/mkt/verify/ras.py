@@ -92,7 +92,7 @@ def _states(params: Parameters, g: Group, reduced: bool) -> tuple[np.ndarray, ..
         # (Eq. 29, Table I's M) with gd = r gd1, r < 1, = 1 (steady shear), > 1
         gd1 = 10.0
         M = model.source_terms(np.array(phis, dtype=float), 0.0, 0.0, g.e, g.mu, D, RHO_S,
-                               params).M
+                               params, shearCorrection="shearRatio").M
         for (p, t), m in zip(zip(phis, tags), M):
             if np.isfinite(m) and m * (gd1 * D) ** 2 <= THETA_MAX:   # the model's limiter
                 rows += [(p, f"{t}, r={r:g}", float(m) * (gd1 * D) ** 2, r * gd1)
@@ -196,14 +196,17 @@ of 1e-30 s moves a zero Θ by Δt S/(1.5 φ ρs) (≤ 3e-24 m²/s² seen, where 
 neighbours in the chain carry Θ = 100); the check allows 1e-12 × max(Θ, 1e-9)."""
 
 
-def _references(phi, T, gd, g: Group, params: Parameters,
-                T_model: np.ndarray) -> tuple[dict[str, refs.Reference], np.ndarray]:
-    """References; Θ against the expected value, every other field at the model's Θ."""
+def _references(phi, T, gd, g: Group, params: Parameters, T_model: np.ndarray,
+                Tr_model: np.ndarray | None = None
+                ) -> tuple[dict[str, refs.Reference], np.ndarray]:
+    """References; Θ against the expected value, every other field at the model's Θ
+    (and, with shearCorrection shearRatioRoughSpheres, at the model's Θ_r)."""
     e = np.full_like(phi, g.e)
     mu = np.full_like(phi, g.mu)
     sc = _shear_correction(g)
     if g.equilibrium:
-        st0 = model.source_terms(phi, np.zeros_like(phi), gd, e, mu, D, RHO_S, params)
+        st0 = model.source_terms(phi, np.zeros_like(phi), gd, e, mu, D, RHO_S, params,
+                                 shearCorrection="shearRatio")   # M only
         gdd = gd * D
         with np.errstate(invalid="ignore", over="ignore"):
             Teq = np.where(gdd == 0.0, 0.0, st0.M * gdd * gdd)
@@ -212,11 +215,19 @@ def _references(phi, T, gd, g: Group, params: Parameters,
         Tm = T
     T_expected = Tm
     Tm = np.maximum(np.asarray(T_model, dtype=np.float64), 0.0)
+    # shearCorrection shearRatioRoughSpheres: the model's Θ_r (started at Θ, the case has
+    # no Theta_r file) after its step, read back like Θ
+    Tr = None
+    if sc == model.SHEAR_CORRECTION_SPIN:
+        if Tr_model is None:
+            raise RuntimeError("verify_ras: the RAS model wrote no Theta_r with "
+                               f"shearCorrection {sc}")
+        Tr = np.maximum(np.asarray(Tr_model, dtype=np.float64), 0.0)
     r = refs.ras_references(phi, Tm, gd, e, mu, D, RHO_S, params, g.conductivityCorrection,
-                            sc)
+                            sc, Theta_r=Tr)
     st = model.source_terms(phi, Tm, gd, e, mu, D, RHO_S, params,
                             conductivityCorrection=g.conductivityCorrection,
-                            shearCorrection=sc)
+                            shearCorrection=sc, Theta_r=Tr)
     a = params.alpha
     with np.errstate(divide="ignore", invalid="ignore"):
         cB = np.where(st.B > 0, (a + st.beta) / st.B, 1.0)
@@ -242,6 +253,9 @@ def _references(phi, T, gd, g: Group, params: Parameters,
         "ras.Jvis": refs._ref(r["Jvis"], cB * r["Jvis"]),
         "ras.nuFric": refs._ref(np.zeros_like(phi), np.ones_like(phi), source="frictionalStressModel none"),
     }
+    if Tr is not None:
+        out["ras.Gamma_r"] = refs._ref(r["Gamma_r"], cB * np.abs(r["Gamma"]) + np.abs(r["Gamma_r"]),
+                                       source="shearRatioRoughSpheres at the model's Theta_r")
     if g.conductivityCorrection == "deltaTau":
         with np.errstate(divide="ignore", invalid="ignore"):
             rr = a / st.beta
@@ -278,7 +292,8 @@ def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
             _write_case(case, body, g, phi, T, gd, family)
             runner.run_tool([app, "-ras"], case, "log.evaluate")
             cpp = runner.read_table(case / "ras.dat")
-            ref, _ = _references(phi, T, gd, g, params, cpp["ras.Theta"])
+            ref, _ = _references(phi, T, gd, g, params, cpp["ras.Theta"],
+                                 cpp.get("ras.Theta_r"))
             res, err = cmp.compare(cpp, ref)
             label = (f"e={g.e:g} mu={g.mu:g} {'equilibrium' if g.equilibrium else 'transport'}"
                      f" {g.conductivityCorrection}"
@@ -286,7 +301,7 @@ def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
             for r in res:
                 allres.setdefault(r.name, []).append((r, len(phis) and sum(len(p) for p in phis)))
             for kq, v in err.items():
-                allerr.setdefault(kq, []).append(v)
+                allerr.setdefault(kq, []).append((sum(len(p) for p in phis), v))
             phis.append(phi)
             tags.append(np.array([f"{t}, {label}, T={x:g}, gd={y:g}"
                                   for t, x, y in zip(tag, T, gd)]))
@@ -305,8 +320,10 @@ def verify_ras(family: str = "twoPhaseEuler", params: Parameters | None = None,
             w.max_err, w.tol, all(r.passed for r in rs),
             (offs[worst_k] + w.worst) if w.worst >= 0 else -1, w.reason, w.source,
             missing=any(r.missing for r in rs)))
-        if name in allerr and len(allerr[name]) == len(rs):
-            errs[name] = np.concatenate(allerr[name])
+        if name in allerr:       # a quantity of some groups only (Gamma_r): 0 elsewhere
+            errs[name] = np.zeros(phi_all.size)
+            for off, v in allerr[name]:
+                errs[name][off:off + v.size] = v
     pts = pts_mod.PointSet(phi_all, *(np.zeros_like(phi_all),) * 8, tag_all)
     title = (f"mkt RAS model ChialvoSundaresan on N-cell meshes, {family} family: "
              f"{len(phi_all)} cells in {len(groups)} groups (e, mu, equilibrium on/off, "

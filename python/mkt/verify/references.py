@@ -76,17 +76,42 @@ def shear_weight(pts: PointSet, params: Parameters, shearCorrection: str) -> np.
                                      params)[0]
 
 
+def _coefficient_condition(pts: PointSet, rotation) -> np.ndarray:
+    """How much Gamma_rCoeff amplifies a round-off difference between two tables of the
+    same pair (the library's own against NumPy's), per state: its segment slope by
+    (|a_R,j| + |a_R,j+1|)/|a_R,j+1 − a_R,j| (adjacent nodes 6e-3 apart in ln ρ), its
+    secant to the balance by ρ0/|ρ − ρ0|; at least 1."""
+    from ..rough_spheres import rotation_table
+    rho = np.asarray(pts.Theta_r, dtype=float) / np.maximum(pts.T, model.VSMALL)
+    out = np.ones_like(rho)
+    for e, mu in {(float(a), float(b)) for a, b in zip(pts.e, pts.mu)}:
+        if mu == 0.0:
+            continue
+        tab = rotation if rotation is not None else rotation_table(e, mu)
+        sel = (pts.e == e) & (pts.mu == mu)
+        r = rho[sel]
+        j = np.clip(np.searchsorted(tab.rho, r, side="right") - 1, 0, tab.rho.size - 2)
+        a0, a1 = tab.a_R[j], tab.a_R[j + 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            c = np.maximum(1.0, (np.abs(a0) + np.abs(a1)) / np.abs(a1 - a0))
+            if tab.root_R is not None:
+                c = np.maximum(c, tab.root_R / np.abs(r - tab.root_R))
+        out[sel] = np.nan_to_num(c, nan=1e300, posinf=1e300)   # ρ = ρ0 exactly: no bound
+    return out
+
+
 def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
                    conductivityCorrection: str = "none", submodels: bool = True,
                    torquato=(0.636, 0.49, 1e-3, 1e-6),
                    shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT,
                    rotation=None) -> dict[str, Reference]:
     """References of the plug-in's sub-models and of the RAS model's closures
-    (``rotation``: the table of shearCorrection shearRatioRoughSpheres, with the
-    states' Theta_r)."""
+    (shearCorrection shearRatioRoughSpheres: at the states' Theta_r, with ``rotation``
+    or, None, the table of each state's (e, mu))."""
     out = _inputs(pts)
     p0, T, gd, e, mu, d, rho = pts.phi, pts.T, pts.gamma_dot, pts.e, pts.mu, pts.d, pts.rho_s
-    spin = {} if rotation is None else {"Theta_r": pts.Theta_r, "rotation": rotation}
+    spin_on = shearCorrection == model.SHEAR_CORRECTION_SPIN
+    spin = {"Theta_r": pts.Theta_r, "rotation": rotation} if spin_on else {}
     st = model.source_terms(p0, T, gd, e, mu, d, rho, params,
                             conductivityCorrection=conductivityCorrection,
                             shearCorrection=shearCorrection, **spin)
@@ -132,9 +157,18 @@ def mkt_references(pts: PointSet, params: Parameters, prefix: str = "mkt",
         # the rotational loss: on the scale of the dissipation (it changes sign)
         "Gamma_r": (_ref(st.Gamma_r, cB * np.abs(st.Gamma) + np.abs(st.Gamma_r),
                          source="shearRatioRoughSpheres, docs/model.md")
-                    if rotation is not None else
+                    if spin_on else
                     _ref(np.zeros_like(p0), tol=TOL_EXACT,
                          reason="no rotational temperature: Gamma_r = 0 exactly")),
+        # the Theta_r equation's implicit coefficient: on the scale of Gamma/Theta, times
+        # the amplification of a table's round-off by its slope or secant
+        "Gamma_rCoeff": (_ref(st.Gamma_rCoeff,
+                              cB * np.abs(st.gammaCoeff)
+                              + np.abs(st.Gamma_rCoeff) * _coefficient_condition(pts, rotation),
+                              source="Theta_r equation's coefficient, shearRatioRoughSpheres")
+                          if spin_on else
+                          _ref(np.zeros_like(p0), tol=TOL_EXACT,
+                               reason="no rotational temperature: 0 exactly")),
     }
     out.update({c + k: v for k, v in q.items()})
     if submodels:
@@ -190,12 +224,14 @@ def stock_references(pts: PointSet, alpha_max: float, L: float, alpha_min_fricti
 
 def ras_references(phi, T, gamma_dot, e, mu, d, rho, params: Parameters,
                    conductivityCorrection: str = "none",
-                   shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT
-                   ) -> dict[str, np.ndarray]:
-    """Per-cell fields of the RAS model at a given state (model.source_terms)."""
+                   shearCorrection: str = model.SHEAR_CORRECTION_DEFAULT,
+                   Theta_r=None) -> dict[str, np.ndarray]:
+    """Per-cell fields of the RAS model at a given state (model.source_terms; ``Theta_r``
+    of shearCorrection shearRatioRoughSpheres, None: the spin balance)."""
     st = model.source_terms(phi, T, gamma_dot, e, mu, d, rho, params,
                             conductivityCorrection=conductivityCorrection,
-                            shearCorrection=shearCorrection)
+                            shearCorrection=shearCorrection, Theta_r=Theta_r)
     return {"nut": st.nuInertial + st.nuYield, "nuYield": st.nuYield, "kappa": st.kappa,
+            "Gamma_r": st.Gamma_r,
             "lambda": st.lambda_, "pPrime": st.pPrime, "ps": st.p, "chi": st.chi,
             "Gamma": st.Gamma, "Jvis": st.Jvis, "gs0": st.g0, "gammaDot": np.asarray(gamma_dot)}

@@ -106,10 +106,12 @@ def verify_steady_shear(params: Parameters | None = None, coeffs_file: Path | No
                         shearCorrection: str | None = None):
     """Steady T, p and τ/p of the real RAS model against mkt.model.steady_shear.
 
-    ``shearCorrection`` (``none`` | ``shearRatio``) is written into the model's
-    ChialvoSundaresanCoeffs (None: not written, the C++ default). The reference is
-    Table I's steady state for both: steady simple shear has r = 1, where shearRatio
-    is Table I (docs/model.md).
+    ``shearCorrection`` (:data:`mkt.model.SHEAR_CORRECTIONS`) is written into the
+    model's ChialvoSundaresanCoeffs (None: not written, the C++ default). The reference
+    is Table I's steady state for every value: steady simple shear has r = 1, where the
+    options are Table I (docs/model.md). Each case holds one (e, μ), so with
+    shearRatioRoughSpheres the library computes that pair's rotation table, and Θ_r
+    (started at Θ) is transported beside Θ without entering it (w = 1).
     """
     from . import Outcome, _coeffs_body, _finish
     from ..params import DEFAULT
@@ -117,13 +119,9 @@ def verify_steady_shear(params: Parameters | None = None, coeffs_file: Path | No
     from .references import Reference
 
     params = DEFAULT if params is None else params
-    valid = tuple(s for s in SHEAR_CORRECTIONS if s != "shearRatioRoughSpheres")
-    if shearCorrection is not None and shearCorrection not in valid:
-        # shearRatioRoughSpheres needs a rotation table per (e, mu) and a Theta_r field:
-        # its closures are checked point by point (verify_closures), and in steady shear
-        # (w = 1) it is Table I there (tests/test_model_spin_closure.py)
+    if shearCorrection is not None and shearCorrection not in SHEAR_CORRECTIONS:
         raise ValueError(f"shearCorrection = {shearCorrection!r} must be one of "
-                         f"{', '.join(valid)} in the steady-shear check")
+                         f"{', '.join(SHEAR_CORRECTIONS)} in the steady-shear check")
     t0 = time.perf_counter()
     runner.plugin_library(family)
     phis, es, mus = pts_mod.steady_shear_set(reduced)

@@ -357,7 +357,7 @@ int evaluateRAS(const argList& args, Time& runTime, fvMesh& mesh)
     const char* fields[] =
     {
         "Theta", "kappa", "lambda", "gs0", "nuFric", "gammaDot", "chi", "ps",
-        "Gamma", "Jvis", "nuYield"
+        "Gamma", "Jvis", "nuYield", "Theta_r", "Gamma_r"
     };
     for (const char* f : fields)
     {
@@ -662,7 +662,7 @@ int main(int argc, char *argv[])
                     "p", "pPrime", "tau_s", "tau_inertial", "tau",
                     "nuInertial", "nuYield", "lambda", "kappa", "deltaGamma",
                     "gammaCoeff", "Gamma", "Jvis", "eeff", "psi", "phic",
-                    "etas", "shearWeight", "Gamma_r"
+                    "etas", "shearWeight", "Gamma_r", "Gamma_rCoeff"
                 };
                 const label nq = sizeof(names)/sizeof(names[0]);
                 List<scalarField*> cols(nq);
@@ -700,7 +700,7 @@ int main(int argc, char *argv[])
                         rho*l.GammaCoeff*std::max(Theta[i], 0.0),
                         rho*l.JvisByRho,
                         c.eeff, c.psi, c.phic, c.etas, cell.w,
-                        rho*l.GammaRByRho
+                        rho*l.GammaRByRho, rho*l.GammaRCoeffByRho
                     };
                     for (label q = 0; q < nq; ++q)
                     {

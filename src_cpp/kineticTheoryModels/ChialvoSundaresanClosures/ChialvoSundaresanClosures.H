@@ -128,11 +128,13 @@ enum class ShearCorrection
 
 //- The default of shearCorrection: the ONE place where it is defined (the
 //  Constants below and the keyword reader of ChialvoSundaresanCoeffs use it).
-//  shearRatio: identical to Table I in steady simple shear (the calibration)
-//  and in the measured wall-bounded flows (r >= 0.99), and the one the
-//  homogeneous-cooling validation supports (docs/validation.md; README).
+//  shearRatioRoughSpheres: identical to Table I in steady simple shear (the
+//  calibration), within 1e-4 of shearRatio in the measured wall-bounded
+//  flows, and the one the homogeneous-cooling validation supports (within
+//  15 % of DEM at all 36 points; docs/validation.md; README).
 //  SHEAR_CORRECTION_DEFAULT of python/mkt/model.py is the same word.
-constexpr ShearCorrection shearCorrectionDefault = ShearCorrection::shearRatio;
+constexpr ShearCorrection shearCorrectionDefault =
+    ShearCorrection::shearRatioRoughSpheres;
 
 //- phif of Torquato's g0, Eq. (12): the unsheared limit of g0 under
 //  shearCorrection shearRatio (PHIF_TORQUATO of python/mkt/model.py)
@@ -185,6 +187,10 @@ struct Constants
     std::vector<double> rotationAT;
     std::vector<double> rotationAR;
 
+    //- The spin balance rho0 of the table, a_R(rho0) = 0 (balanceRho); -1
+    //  where it has none (no friction, or a_R of one sign)
+    double rotationRho0 = -1;
+
     // Derived by derive()
 
         //- f(mu), Eq. (23)
@@ -203,12 +209,29 @@ struct Constants
 
 // * * * * * * * * * * * * * * Rotation table * * * * * * * * * * * * * * * //
 
-//- a_T and a_R of the two-temperature theory at one rho = Theta_r/Theta
+//- a_T and a_R of the two-temperature theory at one rho = Theta_r/Theta,
+//  and the slope d a_R/d rho of the segment rho[j] <= rho < rho[j + 1]
+//  (the end segment's outside the table, where a_R itself is the end
+//  value): a part of the coefficient the Theta_r equation is linearised
+//  with (Local::GammaRCoeffByRho)
 struct RotationFactors
 {
     double aT;
     double aR;
+    double dAR;
 };
+
+//- The slope of a table's segment j (python/mkt/rough_spheres.py
+//  RotationTable.slope_R, same operation order)
+inline double segmentSlope
+(
+    const std::vector<double>& x,
+    const std::vector<double>& y,
+    std::size_t j
+)
+{
+    return (y[j + 1] - y[j])/(x[j + 1] - x[j]);
+}
 
 //- Linear interpolation of a table in rho, the end node's value outside it:
 //  numpy.interp, in its operation order (python/mkt/rough_spheres.py
@@ -225,6 +248,26 @@ inline double interpTable
     return slope*(v - x[j]) + y[j];
 }
 
+//- rho0 with a_R(rho0) = 0 on the table's interpolation: the first segment
+//  with a_R[j] <= 0 < a_R[j + 1], its linear root; -1 where there is none
+//  (python/mkt/rough_spheres.py RotationTable.balance_rho, same operation
+//  order)
+inline double balanceRho
+(
+    const std::vector<double>& rho,
+    const std::vector<double>& aR
+)
+{
+    for (std::size_t j = 0; j + 1 < rho.size(); ++j)
+    {
+        if (aR[j] <= 0 && aR[j + 1] > 0)
+        {
+            return rho[j] - aR[j]*(rho[j + 1] - rho[j])/(aR[j + 1] - aR[j]);
+        }
+    }
+    return -1;
+}
+
 inline RotationFactors rotationFactors
 (
     const std::vector<double>& rho,
@@ -236,21 +279,22 @@ inline RotationFactors rotationFactors
     const std::size_t n = rho.size();
     if (!(v > rho[0]))
     {
-        return {aT[0], aR[0]};
+        return {aT[0], aR[0], segmentSlope(rho, aR, 0)};
     }
     if (!(v < rho[n - 1]))
     {
-        return {aT[n - 1], aR[n - 1]};
+        return {aT[n - 1], aR[n - 1], segmentSlope(rho, aR, n - 2)};
     }
     // the node j with rho[j] <= v < rho[j + 1]
     const std::size_t j =
         std::size_t(std::upper_bound(rho.begin(), rho.end(), v) - rho.begin())
       - 1;
+    const double dAR = segmentSlope(rho, aR, j);
     if (v == rho[j])
     {
-        return {aT[j], aR[j]};
+        return {aT[j], aR[j], dAR};
     }
-    return {interpTable(rho, aT, v, j), interpTable(rho, aR, v, j)};
+    return {interpTable(rho, aT, v, j), interpTable(rho, aR, v, j), dAR};
 }
 
 
@@ -643,6 +687,13 @@ struct Local
     //  loss (negative: gain) with shearCorrection shearRatioRoughSpheres;
     //  0 otherwise   [m^2/s^3]
     double GammaRByRho;
+
+    //- The coefficient of Theta_r with which the Theta_r equation takes
+    //  Gamma_r implicitly, / rho_s: K(e) a' sqrt(T)/d, a' the larger of the
+    //  table's segment slope d a_R/d rho (RotationFactors) and the secant
+    //  a_R/(rho - rho0) to the spin balance (so that a step never crosses
+    //  it); 0 without the option   [1/s]
+    double GammaRCoeffByRho;
 };
 
 //- Evaluate the closures in the state (T, gammaDot) with diameter d, with
@@ -699,20 +750,16 @@ inline Local evaluateLocal
     l.GammaCoeff = (1.0/d)*s.Kp*l.deltaGamma*sqrtT;
     l.JvisByRho = l.tauInertialByRho*gammaDot;
     l.GammaRByRho = 0;
+    l.GammaRCoeffByRho = 0;
     if (c.shearCorrection == ShearCorrection::shearRatioRoughSpheres)
     {
         // Gamma = (rho_s/d) T^(3/2) [w K' deltaGamma_Eq51 + (1 - w) K(e) a_T]
         // (the isotropic part's friction from Theta_r instead of eeff),
         // exactly Table I where w = 1; in the operation order of
         // python/mkt/model.py source_terms
+        const double ratio = std::max(Tr, 0.0)/std::max(T, vSmall);
         const RotationFactors rf =
-            rotationFactors
-            (
-                c.rotationRho,
-                c.rotationAT,
-                c.rotationAR,
-                std::max(Tr, 0.0)/std::max(T, vSmall)
-            );
+            rotationFactors(c.rotationRho, c.rotationAT, c.rotationAR, ratio);
         const double Ks =
             (12.0/sqrtPi)*s.phi*s.phi*s.g0*(1.0 - c.e)*(1.0 + c.e);
         if (w < 1)
@@ -722,6 +769,12 @@ inline Local evaluateLocal
             l.GammaCoeff = (1.0/d)*Km*sqrtT;
         }
         l.GammaRByRho = (1.0/d)*Ks*rf.aR*T*sqrtT;
+        double slope = rf.dAR;
+        if (c.rotationRho0 > 0 && ratio != c.rotationRho0)
+        {
+            slope = std::max(slope, rf.aR/(ratio - c.rotationRho0));
+        }
+        l.GammaRCoeffByRho = (1.0/d)*Ks*slope*sqrtT;
     }
 
     return l;

@@ -38,6 +38,7 @@ Description
 #define RoughSpheresTable_H
 
 #include <cmath>
+#include <algorithm>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -164,6 +165,17 @@ inline void table
     }
     rho[0] = 1e-3;
     rho[nRho - 1] = 1e3;
+
+    // Without friction the tangential impulse vanishes: a_T = 1, a_R = 0 at
+    // every rho, the values the quadrature gives for e < 1 (its integrands are
+    // 0); set directly, so that e = 1 (where the normalisation 1 - e^2 is 0)
+    // is no 0/0 (python/mkt/rough_spheres.py does the same)
+    if (mu == 0)
+    {
+        std::fill(aT.begin(), aT.end(), 1.0);
+        std::fill(aR.begin(), aR.end(), 0.0);
+        return;
+    }
 
     const double T = 1.0;
     for (int j = 0; j < nRho; ++j)

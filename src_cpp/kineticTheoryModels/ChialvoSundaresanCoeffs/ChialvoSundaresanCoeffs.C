@@ -341,6 +341,7 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
     c.rotationRho.clear();
     c.rotationAT.clear();
     c.rotationAR.clear();
+    c.rotationRho0 = -1;
     if
     (
         c.shearCorrection
@@ -348,6 +349,8 @@ void Foam::kineticTheoryModels::ChialvoSundaresanCoeffs::read
     )
     {
         readRotationTable(dict);
+        c.rotationRho0 =
+            ChialvoSundaresanClosures::balanceRho(c.rotationRho, c.rotationAR);
     }
 }
 

@@ -370,7 +370,8 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
             const scalar d, const scalar rhoi, const scalar Tri,
             scalar& nuI, scalar& lambda, scalar& kappa, scalar& g0,
             scalar& chi, scalar& ps, scalar& Gamma, scalar& Jvis,
-            scalar& nuYield, scalar& psC, scalar& GammaC, scalar& GammaR
+            scalar& nuYield, scalar& psC, scalar& GammaC, scalar& GammaR,
+            scalar& GammaRC
         )
         {
             // The one entry point for a cell state (Table I, or with the
@@ -393,10 +394,11 @@ Foam::RASModels::ChialvoSundaresanModel::evaluateClosures
             psC = wi*rhoi*s.H;
             GammaC = wi*rhoi*l.GammaCoeff;
             GammaR = wi*rhoi*l.GammaRByRho;
+            GammaRC = wi*rhoi*l.GammaRCoeffByRho;
         },
         alpha, w, Theta, gammaDot, da, rho, Tr,
         tnuI.ref(), lambda_, kappa_, gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_,
-        psCoeff, gammaCoeff, GammaR_
+        psCoeff, gammaCoeff, GammaR_, GammaRCoeff_
     );
 
     return tnuI;
@@ -554,6 +556,13 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
         diagIO("Gamma_r", phase, U.mesh(), writeDiagnostics_),
         U.mesh(),
         dimensionedScalar(dimPressure/dimTime, Zero)
+    ),
+
+    GammaRCoeff_
+    (
+        diagIO("Gamma_rCoeff", phase, U.mesh(), false),
+        U.mesh(),
+        dimensionedScalar(dimDensity/dimTime, Zero)
     )
 {
     if (coeffs_.rotation())
@@ -1012,20 +1021,31 @@ void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
     // (3/2) [d(alpha rho Theta_r)/dt + div(alphaRhoPhi Theta_r)
     //        - (continuity) Theta_r] = -Gamma_r - 10 beta Theta_r
     // (docs/model.md, "Unsheared states with spin"; no production by the
-    // mean flow and no conduction of spin). A loss (Gamma_r > 0) is implicit,
-    // Gamma_r Theta_r^(n+1)/(Theta_r^n + ThetaSmall); a gain explicit. The gas
-    // damps spin as it damps Theta (J1 = 3 beta): the Stokes torque
-    // pi mu_g d^3 omega on a solid sphere takes 10 beta Theta_r per unit
-    // volume for the Stokes drag coefficient beta = 18 mu_g alpha/d^2, used
-    // here with the case's beta (and it keeps the matrix diagonal positive
-    // where alpha -> 0, as J1 does for Theta).
+    // mean flow and no conduction of spin). Gamma_r is linearised about
+    // Theta_r^n, Gamma_r ~ Gamma_r^n + k (Theta_r^(n+1) - Theta_r^n), with
+    // k = max(GammaRCoeff, max(Gamma_r^n, 0)/(Theta_r^n + ThetaSmall))
+    // implicit: GammaRCoeff is the larger of the table's slope and the
+    // secant to the spin balance rho0 (Local::GammaRCoeffByRho), the second
+    // the Picard coefficient of a loss. So k >= 0, the explicit part
+    // k Theta_r^n - Gamma_r^n is >= 0 (up to ThetaSmall), and a step moves
+    // Theta_r towards rho0 Theta without crossing it, at any time step (the
+    // explicit gain of before 2026-12-24 overshot it, docs/model.md). Any
+    // k is consistent: the steady state is Gamma_r = 0. The gas damps spin
+    // as it damps Theta (J1 = 3 beta): the Stokes torque pi mu_g d^3 omega on
+    // a solid sphere takes 10 beta Theta_r per unit volume for the Stokes
+    // drag coefficient beta = 18 mu_g alpha/d^2, used here with the case's
+    // beta (and it keeps the matrix diagonal positive where alpha -> 0, as
+    // J1 does for Theta).
     // python/mkt/validation/foam_cooling.py replicates this step.
     volScalarField& Tr = Theta_r_.ref();
     const volScalarField& rho = rho_;
     const surfaceScalarField& alphaRhoPhi = alphaRhoPhi_;
     const dimensionedScalar zero(GammaR_.dimensions(), Zero);
-    const volScalarField lossCoeff(max(GammaR_, zero)/(Tr + ThetaSmall));
-    const volScalarField gain(min(GammaR_, zero));
+    const volScalarField k
+    (
+        max(GammaRCoeff_, max(GammaR_, zero)/(Tr + ThetaSmall))
+    );
+    const volScalarField explicitPart(k*Tr - GammaR_);
 
     // convected with Theta's scheme (no new fvSchemes entry); its solver is
     // the fvSolution entry matching Theta_r.<phase> (the tutorials' "Theta.*")
@@ -1044,9 +1064,9 @@ void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
           - fvc::Sp(fvc::ddt(alpha, rho) + fvc::div(alphaRhoPhi), Tr)
         )
      ==
-        fvm::Sp(-lossCoeff, Tr)
+        fvm::Sp(-k, Tr)
+      + explicitPart
       + fvm::Sp(-10.0*beta, Tr)
-      - gain
       + fvOptions(alpha, rho, Tr)
     );
     TrEqn.relax();

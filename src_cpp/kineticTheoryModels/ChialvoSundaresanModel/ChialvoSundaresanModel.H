@@ -253,6 +253,12 @@ class ChialvoSundaresanModel
             //  Theta), 0 without the option (diagnostic Gamma_r.<phase>)
             volScalarField GammaR_;
 
+            //- The coefficient of Theta_r with which solveThetaR takes
+            //  Gamma_r implicitly [kg/m^3/s] (not written; Local::
+            //  GammaRCoeffByRho: the table's slope or the secant to the spin
+            //  balance, the larger)
+            volScalarField GammaRCoeff_;
+
 
     // Private Member Functions
 
@@ -285,6 +291,7 @@ class ChialvoSundaresanModel
 
         //- Evaluate the closures at the current Theta (and Theta_r): sets
         //  lambda_, kappa_, gs0_, chi_, ps_, Gamma_, Jvis_, nuYield_, GammaR_,
+        //  GammaRCoeff_,
         //  psCoeff = rho_s H and gammaCoeff = Gamma/Theta (cells and patch
         //  faces), and returns nuInertial
         tmp<volScalarField> evaluateClosures

@@ -57,7 +57,7 @@ Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::ChialvoSundaresan
 )
 :
     mkt::radialModel(dict),
-    coeffs_(dict.subDict(typeName + "Coeffs"), dict)
+    coeffs_(tableICoeffs(dict.subDict(typeName + "Coeffs")), dict)
 {
     checkShearCorrection();
     Info<< "    ChialvoSundaresan radial model (" MKT_FAMILY_NAME "):" << nl;
@@ -66,6 +66,25 @@ Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::ChialvoSundaresan
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::dictionary
+Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::tableICoeffs
+(
+    const dictionary& coeffsDict
+)
+{
+    // This sub-model is g0 of Eq. (31) whatever the library's default
+    // shearCorrection: without the keyword it reads the coefficients as
+    // shearCorrection none (so no rotation table is built for it); an explicit
+    // value other than none is refused by checkShearCorrection
+    dictionary d(coeffsDict);
+    if (!d.found("shearCorrection", keyType::LITERAL))
+    {
+        d.add("shearCorrection", word("none"));
+    }
+    return d;
+}
+
 
 void Foam::kineticTheoryModels::radialModels::ChialvoSundaresan::
 checkShearCorrection() const
@@ -94,7 +113,7 @@ checkShearCorrection() const
           + " needs Theta and gammaDot of the cell, which the radial model"
             " interface of stock kineticTheory does not see; valid here:"
             " (none) (g0 of Eq. (31)); use the RAS model ChialvoSundaresan"
-            " for (none shearRatio)"
+            " for (none shearRatio shearRatioRoughSpheres)"
         );
     }
 }

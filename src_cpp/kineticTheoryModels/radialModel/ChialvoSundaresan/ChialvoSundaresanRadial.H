@@ -44,8 +44,9 @@ Description
     shearCorrection (beyond the paper, docs/model.md): the stock radialModel
     interface sees neither Theta nor gammaDot, so the shear ratio cannot be
     formed: this sub-model is g0 of Eq. (31) whatever the default of the
-    option, and an explicit "shearCorrection shearRatio" in its
-    ChialvoSundaresanCoeffs is refused (FatalIOError naming the keyword);
+    option (without the keyword its coefficients are read as
+    shearCorrection none), and an explicit "shearCorrection shearRatio" or
+    "shearRatioRoughSpheres" in its ChialvoSundaresanCoeffs is refused (FatalIOError naming the keyword);
     the option acts in the RAS model ChialvoSundaresan (docs/cpp.md).
 
     Reference:
@@ -102,6 +103,10 @@ class ChialvoSundaresan
 
 
     // Private Member Functions
+
+        //- The coefficients dictionary read as shearCorrection none when
+        //  the keyword is absent (g0 of Eq. 31 needs no rotation table)
+        static dictionary tableICoeffs(const dictionary& coeffsDict);
 
         //- Refuse an explicit shearCorrection other than none
         void checkShearCorrection() const;
