@@ -319,26 +319,37 @@ def test_case_cli_errors(capsys):
 def test_serial_and_parallel_agree(name, tmp_path):
     """Serial and `-np 2` runs of the same bed agree over their first 100 steps (0.02 s).
 
-    Measures (seen: twoPhaseEuler / reacting): the inlet–outlet pressure drop series,
-    max difference relative to its mean 2.6e-3 / 5.6e-4, growing with time (0 at the
-    start, 20 Pa of 11 kPa at 0.02 s for twoPhaseEuler; bound 1e-2); the solids
-    fraction at 0.02 s, mean |Δα| 6.8e-5 / 1.1e-4 (bound 5e-4) and max |Δα|
-    1.7e-3 / 2.4e-3 at the sharp bed surface, where α jumps from 0.55 to 0 within a
-    cell (bound 1e-2); the solids inventory, 3.6e-9 / 2.4e-9 relative (bound 1e-8). Decomposition changes the order of
-    sums and the partitioned linear solvers, so the runs differ at the level of the
-    solver tolerances (U 1e-5, p_rgh 1e-8), amplified by the start-up pressure wave;
-    the bubbling flow is chaotic, so later times agree only in their statistics.
+    Measured 2026-12-24 with the default shearCorrection shearRatioRoughSpheres
+    (fluidisedBed / reactingFluidisedBed): the solids fraction at 0.02 s, mean |Δα|
+    4.1e-5 / 6.0e-4 (bound 1e-3; reacting with shearRatio 4.8e-4) and max |Δα|
+    1.5e-3 / 5.3e-3 at the sharp bed surface, where α jumps from 0.55 to 0 within a
+    cell (bound 1e-2); the inlet–outlet pressure drop series, max difference relative
+    to its mean up to 6.9e-3, growing with time from 0 (bound 1e-2); the solids
+    inventory to 1e-8 relative. Decomposition changes the order of sums and the
+    partitioned linear solvers, so the runs differ at the level of the solver
+    tolerances (U 1e-5, p_rgh 1e-8), amplified by the start-up pressure wave and by
+    the bubbling flow, which is chaotic: after 5 and 10 steps the difference is the
+    same for shearRatio and the default (max |Δα| 8.8e-6 / 1.0e-5 at 5 steps,
+    reacting), it is the growth that differs, so the mean bound is the chaotic
+    growth's order (as tests/test_binary_bed_parallel.py), not the solver tolerance.
+    Negative control: the serial state 50 steps earlier lies outside both α bounds
+    (mean 2.7e-3, max 0.08–0.09).
     """
     from foamlib import FoamFieldFile
 
     runs = {}
     for np_ in (1, 2):
         runs[np_] = cases.run_case(name, tmp_path / f"np{np_}", np_=np_, end_time=0.02,
-                                   write_interval=0.02, progress=False)
-    a1 = np.asarray(FoamFieldFile(runs[1] / "0.02" / "alpha.particles").internal_field)
-    a2 = np.asarray(FoamFieldFile(runs[2] / "0.02" / "alpha.particles").internal_field)
-    assert np.mean(np.abs(a1 - a2)) < 5e-4
+                                   write_interval=0.01, progress=False)
+
+    def alpha(run, t):
+        return np.asarray(FoamFieldFile(run / t / "alpha.particles").internal_field)
+
+    a1, a2 = alpha(runs[1], "0.02"), alpha(runs[2], "0.02")
+    assert np.mean(np.abs(a1 - a2)) < 1e-3
     assert np.max(np.abs(a1 - a2)) < 1e-2
+    early = alpha(runs[1], "0.01")
+    assert np.mean(np.abs(early - a2)) > 1e-3 and np.max(np.abs(early - a2)) > 1e-2
     t1, dp1, _ = cases.pressure_drop(runs[1])
     t2, dp2, _ = cases.pressure_drop(runs[2])
     np.testing.assert_array_equal(t1, t2)

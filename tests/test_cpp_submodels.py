@@ -66,6 +66,10 @@ def test_chialvo_sundaresan_radial_with_all_garzo_dufty_models(base_case, tmp_pa
         assert f"Selecting {what}" in log
     m = re.search(r"phic\(mu\) = ([0-9.eE+-]+)", log)
     assert m and abs(float(m.group(1)) - 0.596) < 1e-12  # Table II at mu = 0.3
+    # without the keyword the sub-model reads its coefficients as shearCorrection none
+    # (g0 of Eq. 31 whatever the library's default), so it builds no rotation table; the
+    # RAS model with the default prints "rotationTable: 240 nodes" (test_cpp_spin_bed.py)
+    assert "shearCorrection none" in log and "rotationTable" not in log
     _check_nut(case, lambda p: model.g0(p, mu, regularised=True))
 
 

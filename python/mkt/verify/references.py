@@ -96,7 +96,7 @@ def _coefficient_condition(pts: PointSet, rotation) -> np.ndarray:
             c = np.maximum(1.0, (np.abs(a0) + np.abs(a1)) / np.abs(a1 - a0))
             if tab.root_R is not None:
                 c = np.maximum(c, tab.root_R / np.abs(r - tab.root_R))
-        out[sel] = np.nan_to_num(c, nan=1e300, posinf=1e300)   # ρ = ρ0 exactly: no bound
+        out[sel] = np.nan_to_num(c, nan=1e200, posinf=1e200)   # ρ = ρ0 exactly: no bound
     return out
 
 
