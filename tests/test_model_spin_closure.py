@@ -126,7 +126,7 @@ def test_defaults_are_the_pairs_table_and_the_spin_balance():
     T, gd = np.array([1e-3, 0.01, 0.1, 1.0]), np.zeros(4)
     for e, mu in ((0.9, 0.5), (0.7, 0.1)):
         tab = rotation_table(e, mu)
-        rho0 = tab.balance_rho()
+        rho0 = tab.root_R
         a_T, a_R = tab.factors(rho0)
         assert abs(float(a_R)) < 1e-12 * float(a_T)     # the root of the table
         d = model.source_terms(phi, T, gd, e, mu, 1e-3, 2500.0)
@@ -147,7 +147,7 @@ def test_defaults_are_the_pairs_table_and_the_spin_balance():
     # the quadrature's normalisation 1 − e² is 0), so the default is shearRatio there
     for e in (0.7, 1.0):
         t0 = rotation_table(e, 0.0)
-        assert np.all(t0.a_T == 1.0) and np.all(t0.a_R == 0.0) and t0.balance_rho() is None
+        assert np.all(t0.a_T == 1.0) and np.all(t0.a_R == 0.0) and t0.root_R is None
         a = model.source_terms(phi, T, gd, e, 0.0, 1e-3, 2500.0)
         b = model.source_terms(phi, T, gd, e, 0.0, 1e-3, 2500.0, shearCorrection="shearRatio")
         np.testing.assert_array_equal(a.gammaCoeff, b.gammaCoeff)
@@ -162,6 +162,29 @@ def test_defaults_are_the_pairs_table_and_the_spin_balance():
                                gas(0.7, 0.0).factors(rotation_table(0.7, 0.0).rho)[0],
                                rtol=0, atol=1e-15)
 
+
+
+def test_steady_rho_of_each_sign_pattern():
+    """steady_rho on hand-made tables (independent of the quadrature): the linear root
+    where a_R rises through 0, the first node where a_R > 0 throughout, the last where
+    a_R < 0 throughout, 1 where a_R is 0, and a ValueError naming the pair where a_R only
+    falls through 0 (no stable balance)."""
+    from mkt.rough_spheres import RotationTable
+    rho, one = np.array([0.5, 1.0, 2.0]), np.ones(3)
+
+    def tab(a_R):
+        return RotationTable(0.8, 0.3, 0.3, rho, one, np.asarray(a_R, dtype=float))
+
+    assert tab([-1.0, 1.0, 2.0]).root_R == 0.75 == tab([-1.0, 1.0, 2.0]).steady_rho()
+    assert tab([1.0, 2.0, 3.0]).steady_rho() == 0.5 and tab([1.0, 2.0, 3.0]).root_R is None
+    assert tab([-3.0, -2.0, -1.0]).steady_rho() == 2.0
+    assert tab([0.0, 0.0, 0.0]).steady_rho() == 1.0
+    falling = tab([1.0, -1.0, -2.0])
+    assert falling.root_R is None
+    with pytest.raises(ValueError, match=r"e = 0\.8, mu = 0\.3.*no stable spin balance"):
+        falling.steady_rho()
+    np.testing.assert_array_equal(falling.segment(np.array([0.1, 0.5, 1.5, 2.0, 9.0, np.nan])),
+                                  [0, 0, 1, 1, 1, 1])
 
 def test_bad_input_is_refused_by_name():
     tab = rotation_table(0.9, 0.5)
@@ -211,10 +234,9 @@ def test_theta_r_coefficient_is_the_slope_or_the_secant_to_the_balance():
     """Gamma_rCoeff (the Θ_r equation's implicit coefficient) is ≥ the secant
     Γ_r/(Θ_r − ρ0 T) to the spin balance and ≥ the table's slope term, and equals one of
     them; the slope is the interpolation's derivative inside a segment (central difference)
-    and the end segment's outside; root_R is balance_rho; 0 without the option."""
+    and the end segment's outside; 0 without the option."""
     tab = rotation_table(0.9, 0.5)
-    rho0 = tab.balance_rho()
-    assert tab.root_R == rho0
+    rho0 = tab.root_R
     r = np.array([0.0, 1e-4, 0.05, 0.3, rho0, 0.8, 3.0, 40.0, 2e3])
     inside = (r > tab.rho[0]) & (r < tab.rho[-1])
     h = 1e-9 * r[inside]

@@ -433,7 +433,7 @@ def test_spin_balance_without_friction():
     """mu = 0: a_R is 0 at every ratio, so there is no root (None) and rho_r is 1 — any value
     gives the same closures (a_T = 1), which equal shearRatio's."""
     from mkt import rough_spheres
-    assert rough_spheres.rotation_table(0.9, 0.0).balance_rho() is None
+    assert rough_spheres.rotation_table(0.9, 0.0).root_R is None
     m = bvp.material("shearRatioRoughSpheres", 0.9, 0.0)
     assert m.rho_r == 1.0
     phi, T, gd = np.array([0.05, 0.3, 0.5]), np.array([1e-2, 1e-3, 1e-4]), np.array([0.0, 5.0, 50.0])

@@ -219,7 +219,7 @@ def test_spin_step_never_crosses_the_spin_balance() -> None:
     explicit-gain map differ at first order in Δt; negative control: the explicit
     gain of before 2026-12-24 lands at 16 ρ0 Θ^n (φ = 0.5)."""
     from mkt.rough_spheres import rotation_table
-    rho0 = rotation_table(0.9, 0.5).balance_rho()
+    rho0 = rotation_table(0.9, 0.5).root_R
     th, tr = _spin_from_rest(1e-2, 20)
     target = rho0 * th[:-1]
     lo, hi = np.minimum(tr[:-1], target), np.maximum(tr[:-1], target)
@@ -248,7 +248,7 @@ def test_openfoam_0d_spin_from_rest_at_a_large_step() -> None:
     tr, th = np.array(r["Theta_r_openfoam"]), np.array(r["Theta_openfoam"])
     ref = np.array(r["Theta_r_ode"])
     assert np.max(np.abs(tr[1:] - ref[1:]) / ref[1:]) < 1e-9
-    target = rotation_table(0.9, 0.5).balance_rho() * th[:-1]
+    target = rotation_table(0.9, 0.5).root_R * th[:-1]
     lo, hi = np.minimum(tr[:-1], target), np.maximum(tr[:-1], target)
     assert np.all(tr[1:] >= lo * (1 - 1e-9)) and np.all(tr[1:] <= hi * (1 + 1e-9))
     assert np.all(tr[1:] > 0)

@@ -275,6 +275,12 @@ class RotationTable:
             raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
         return np.interp(r, self.rho, self.a_T), np.interp(r, self.rho, self.a_R)
 
+    def segment(self, rho: ArrayLike) -> Array:
+        """The index j of the table's segment ρ_j ≤ ρ < ρ_(j+1) (any shape), the end
+        segment outside the table. Not checked: NaN gives the last segment (the verify
+        harness's point sets without Θ_r pass NaN through)."""
+        return np.clip(np.searchsorted(self.rho, rho, side="right") - 1, 0, self.rho.size - 2)
+
     def slope_R(self, rho: ArrayLike) -> Array:
         """d a_R/dρ at ρ ≥ 0 (any shape): the slope of the table's segment
         ρ_j ≤ ρ < ρ_(j+1), the end segment's outside the table (where a_R itself is the
@@ -283,29 +289,18 @@ class RotationTable:
         r = np.asarray(rho, dtype=float)
         if np.any(~np.isfinite(r)) or np.any(r < 0):
             raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
-        x, y = self.rho, self.a_R
-        j = np.clip(np.searchsorted(x, r, side="right") - 1, 0, x.size - 2)
+        x, y, j = self.rho, self.a_R, self.segment(r)
         return (y[j + 1] - y[j]) / (x[j + 1] - x[j])
-
-    def balance_rho(self) -> float | None:
-        """ρ0 with a_R(ρ0) = 0 on the table's interpolation: Θ_r/Θ where collisions
-        neither gain nor lose spin, the value the closure's Θ_r equation settles at in a
-        steady flow without gas and without convection of Θ_r (the 1-D chute and Couette
-        layers).  None without friction (μ = 0: a_R ≡ 0, any ρ; a_T = 1 whatever it is).
-        Raises ValueError where a_R keeps one sign over the whole table."""
-        if not np.any(self.a_R != 0.0):
-            return None
-        rho = self.root_R
-        if rho is None:
-            raise ValueError(f"rotationTable e = {self.e}, mu = {self.mu}: a_R keeps one sign "
-                             f"over rho {self.rho[0]:g}..{self.rho[-1]:g}: no spin balance")
-        return rho
 
     @cached_property
     def root_R(self) -> float | None:
-        """The root of a_R's interpolation in the first segment with a_R_j ≤ 0 < a_R_(j+1),
-        None where there is none (ChialvoSundaresanClosures.H ``balanceRho``, same
-        operation order)."""
+        """ρ0 with a_R(ρ0) = 0 on the table's interpolation, a_R rising through 0: Θ_r/Θ
+        where collisions neither gain nor lose spin, the value the closure's Θ_r equation
+        settles at in a steady flow without gas and without convection of Θ_r (the 1-D
+        chute and Couette layers). The root in the first segment with
+        a_R_j ≤ 0 < a_R_(j+1); None where there is none — without friction (μ = 0:
+        a_R ≡ 0, any ρ; a_T = 1 whatever it is) or where a_R keeps one sign
+        (ChialvoSundaresanClosures.H ``balanceRho``, same operation order)."""
         k = np.nonzero((self.a_R[:-1] <= 0.0) & (self.a_R[1:] > 0.0))[0]
         if k.size == 0:
             return None
@@ -316,20 +311,23 @@ class RotationTable:
     def steady_rho(self) -> float:
         """Θ_r/Θ that the closure's Θ_r equation without gas and convection settles at
         at fixed Θ (the default Θ_r of :func:`mkt.model.source_terms`):
-        :meth:`balance_rho` where a_R changes sign; 1 without friction (a_R ≡ 0: any
+        :attr:`root_R` where a_R changes sign; 1 without friction (a_R ≡ 0: any
         ratio, equipartition taken); where a_R keeps one sign over the table (weak
         friction), the table's end it drives the ratio to — the first node where
         a_R > 0 (spin decays), the last where a_R < 0 (spin grows) — beyond which the
-        table's factors are constant."""
+        table's factors are constant. ValueError where a_R only falls through 0 (no
+        stable balance)."""
         if not np.any(self.a_R != 0.0):
             return 1.0
         if np.all(self.a_R >= 0.0):
             return float(self.rho[0])
         if np.all(self.a_R <= 0.0):
             return float(self.rho[-1])
-        rho = self.balance_rho()
-        assert rho is not None
-        return rho
+        if self.root_R is None:
+            raise ValueError(f"rotationTable e = {self.e}, mu = {self.mu}: a_R falls through "
+                             f"0 only, over rho {self.rho[0]:g}..{self.rho[-1]:g}: no stable "
+                             f"spin balance")
+        return self.root_R
 
 
 RHO_GRID = np.geomspace(1e-3, 1e3, 240)

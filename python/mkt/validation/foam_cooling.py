@@ -265,7 +265,11 @@ def run_openfoam(name: str, e: float, mu: float, dt: float, n: int, *,
             if v.ndim == 0:
                 v = np.full(len(PHIS) * NZ, float(v))
             v = v.reshape(len(PHIS), NZ)
-            return v.mean(axis=1), float(np.max((v.max(1) - v.min(1)) / v.mean(1)))
+            m, span = v.mean(axis=1), v.max(1) - v.min(1)
+            # relative spread of each block; a block that is 0 throughout (Θ_r from
+            # rest) has none
+            rel = np.divide(span, m, out=np.where(span > 0, np.inf, 0.0), where=m != 0)
+            return m, float(np.max(rel))
 
         for t, tn in times:
             m, sp = block_means(case / tn / "Theta.particles")

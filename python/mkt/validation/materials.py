@@ -133,8 +133,7 @@ def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 
     'shearRatioRoughSpheres' and 'refit-shearRatioRoughSpheres' with
     ``shearCorrection="shearRatioRoughSpheres"`` ("Unsheared states with spin").
     """
-    if variant not in VARIANTS:
-        raise ValueError(f"variant = {variant!r} must be one of {VARIANTS}")
+    shear = shear_correction(variant)                  # refuses an unknown variant
     if not (0.0 < e < 1.0):
         raise ValueError(f"e = {e!r} is outside the valid range (0, 1) (a steady flow needs "
                          f"dissipation)")
@@ -153,7 +152,7 @@ def material(variant: str, e: float, mu: float, d: float = 1e-3, rho_s: float = 
     if variant != "stock":
         p.check_mu(mu)
     return Material(variant, float(e), float(mu), float(d), float(rho_s), p,
-                    conductivityCorrection, shear_correction(variant))
+                    conductivityCorrection, shear)
 
 
 @dataclass(frozen=True)

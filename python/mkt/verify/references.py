@@ -90,7 +90,7 @@ def _coefficient_condition(pts: PointSet, rotation) -> np.ndarray:
         tab = rotation if rotation is not None else rotation_table(e, mu)
         sel = (pts.e == e) & (pts.mu == mu)
         r = rho[sel]
-        j = np.clip(np.searchsorted(tab.rho, r, side="right") - 1, 0, tab.rho.size - 2)
+        j = tab.segment(r)
         a0, a1 = tab.a_R[j], tab.a_R[j + 1]
         with np.errstate(divide="ignore", invalid="ignore"):
             c = np.maximum(1.0, (np.abs(a0) + np.abs(a1)) / np.abs(a1 - a0))

@@ -250,7 +250,7 @@ inline double interpTable
 
 //- rho0 with a_R(rho0) = 0 on the table's interpolation: the first segment
 //  with a_R[j] <= 0 < a_R[j + 1], its linear root; -1 where there is none
-//  (python/mkt/rough_spheres.py RotationTable.balance_rho, same operation
+//  (python/mkt/rough_spheres.py RotationTable.root_R, same operation
 //  order)
 inline double balanceRho
 (

@@ -1015,7 +1015,8 @@ void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
 (
     const volScalarField& alpha,
     const dimensionedScalar& ThetaSmall,
-    const volScalarField& beta
+    const volScalarField& beta,
+    const volScalarField& continuity
 )
 {
     // (3/2) [d(alpha rho Theta_r)/dt + div(alphaRhoPhi Theta_r)
@@ -1061,7 +1062,7 @@ void Foam::RASModels::ChialvoSundaresanModel::solveThetaR
         (
             fvm::ddt(alpha, rho, Tr)
           + fvm::div(alphaRhoPhi, Tr, divScheme)
-          - fvc::Sp(fvc::ddt(alpha, rho) + fvc::div(alphaRhoPhi), Tr)
+          - fvc::Sp(continuity, Tr)
         )
      ==
         fvm::Sp(-k, Tr)
@@ -1154,6 +1155,13 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
 
         fv::options& fvOptions(fv::options::New(mesh_));
 
+        // The phase's continuity residual, subtracted from the convective
+        // form of Theta's equation and of Theta_r's
+        const volScalarField continuity
+        (
+            fvc::ddt(alpha, rho) + fvc::div(alphaRhoPhi)
+        );
+
         // The granular temperature equation
         fvScalarMatrix ThetaEqn
         (
@@ -1161,7 +1169,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
             (
                 fvm::ddt(alpha, rho, Theta_)
               + fvm::div(alphaRhoPhi, Theta_)
-              - fvc::Sp(fvc::ddt(alpha, rho) + fvc::div(alphaRhoPhi), Theta_)
+              - fvc::Sp(continuity, Theta_)
             )
           - fvm::laplacian(kappa_, Theta_, "laplacian(kappa,Theta)")
          ==
@@ -1189,7 +1197,7 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         // Theta_r with the Gamma_r of the closures at the old Theta, Theta_r
         if (Theta_r_.valid())
         {
-            solveThetaR(alpha, ThetaSmall, beta);
+            solveThetaR(alpha, ThetaSmall, beta, continuity);
         }
     }
     else

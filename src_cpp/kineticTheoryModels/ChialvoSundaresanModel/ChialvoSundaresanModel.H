@@ -305,12 +305,15 @@ class ChialvoSundaresanModel
 
         //- Solve the Theta_r equation (shearCorrection
         //  shearRatioRoughSpheres) with the Gamma_r of the closures and the
-        //  drag coefficient beta (gas damping of spin)
+        //  drag coefficient beta (gas damping of spin); continuity is
+        //  ddt(alpha, rho) + div(alphaRhoPhi), computed once for Theta's
+        //  equation and this one
         void solveThetaR
         (
             const volScalarField& alpha,
             const dimensionedScalar& ThetaSmall,
-            const volScalarField& beta
+            const volScalarField& beta,
+            const volScalarField& continuity
         );
 
         void correctNut()
