@@ -163,7 +163,6 @@ def test_defaults_are_the_pairs_table_and_the_spin_balance():
                                rtol=0, atol=1e-15)
 
 
-
 def test_steady_rho_of_each_sign_pattern():
     """steady_rho on hand-made tables (independent of the quadrature): the linear root
     where a_R rises through 0, the first node where a_R > 0 throughout, the last where
@@ -185,6 +184,7 @@ def test_steady_rho_of_each_sign_pattern():
         falling.steady_rho()
     np.testing.assert_array_equal(falling.segment(np.array([0.1, 0.5, 1.5, 2.0, 9.0, np.nan])),
                                   [0, 0, 1, 1, 1, 1])
+
 
 def test_bad_input_is_refused_by_name():
     tab = rotation_table(0.9, 0.5)
