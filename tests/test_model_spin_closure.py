@@ -105,10 +105,11 @@ def test_partially_sheared_dissipation_is_between_the_limits():
 def test_closure_cooling_is_the_two_temperature_ode():
     """The closure's cooling through source_terms (cooling.closure_cooling) against the
     two-temperature theory's own integration (FrictionalGas.cooling) with Torquato's GD
-    rate: the same equations, integrated by two codes."""
+    rate: the same equations, integrated by two codes. At rtol 1e-10: the campaign's
+    SPIN_RTOL 1e-8 is 8e-6 off at φ 0.5 (scipy 1.17), too close to the 2e-5 compared."""
     e, mu, rho0, win = 0.7, 0.1, 1.0, ((1.2, 3.5),)
     for phi in (0.1, 0.5):
-        s, r0, r1 = cooling.closure_cooling(phi, e, mu, rho0, win)[0]
+        s, r0, r1 = cooling.closure_cooling(phi, e, mu, rho0, win, rtol=1e-10)[0]
         s_gd = float(_gd_torquato(phi, 1.0, e, mu, 1.0, 1.0)) / (3 * phi)
         s2, q0, q1 = gas(e, mu).cooling(rho0, win[0], s_gd)
         assert s == pytest.approx(s2, rel=2e-5) and r1 == pytest.approx(q1, rel=2e-5)
@@ -154,7 +155,7 @@ def test_defaults_are_the_pairs_table_and_the_spin_balance():
     # very weak friction: a_R > 0 over the whole table (spin always lost), so Θ_r decays
     # to the table's first node, below which the factors are constant
     weak = rotation_table(0.5, 1e-4)
-    assert np.all(weak.a_R > 0) and weak.steady_rho() == weak.rho[0]
+    assert np.all(weak.a_R > 0) and weak.steady_rho == weak.rho[0]
     w1 = model.source_terms(0.3, 0.01, 0.0, 0.5, 1e-4, 1e-3, 2500.0)
     w2 = model.source_terms(0.3, 0.01, 0.0, 0.5, 1e-4, 1e-3, 2500.0, Theta_r=1e-9)
     assert w1.gammaCoeff == w2.gammaCoeff and np.isfinite(w1.gammaCoeff)
@@ -174,14 +175,15 @@ def test_steady_rho_of_each_sign_pattern():
     def tab(a_R):
         return RotationTable(0.8, 0.3, 0.3, rho, one, np.asarray(a_R, dtype=float))
 
-    assert tab([-1.0, 1.0, 2.0]).root_R == 0.75 == tab([-1.0, 1.0, 2.0]).steady_rho()
-    assert tab([1.0, 2.0, 3.0]).steady_rho() == 0.5 and tab([1.0, 2.0, 3.0]).root_R is None
-    assert tab([-3.0, -2.0, -1.0]).steady_rho() == 2.0
-    assert tab([0.0, 0.0, 0.0]).steady_rho() == 1.0
+    rising = tab([-1.0, 1.0, 2.0])
+    assert rising.root_R == 0.75 == rising.steady_rho
+    assert tab([1.0, 2.0, 3.0]).steady_rho == 0.5 and tab([1.0, 2.0, 3.0]).root_R is None
+    assert tab([-3.0, -2.0, -1.0]).steady_rho == 2.0
+    assert tab([0.0, 0.0, 0.0]).steady_rho == 1.0
     falling = tab([1.0, -1.0, -2.0])
     assert falling.root_R is None
     with pytest.raises(ValueError, match=r"e = 0\.8, mu = 0\.3.*no stable spin balance"):
-        falling.steady_rho()
+        falling.steady_rho
     np.testing.assert_array_equal(falling.segment(np.array([0.1, 0.5, 1.5, 2.0, 9.0, np.nan])),
                                   [0, 0, 1, 1, 1, 1])
 

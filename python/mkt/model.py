@@ -878,7 +878,7 @@ def _spin_factors(rotation: Any, Tr: Array | None, T: Array, e: Array,
             continue
         tab = rotation if rotation is not None else rotation_table(ep, mp)
         if Tr is None:
-            ratio = np.full(int(np.count_nonzero(sel)), tab.steady_rho())
+            ratio = np.full(int(np.count_nonzero(sel)), tab.steady_rho)
         else:
             ratio = Tr[sel] / np.maximum(T[sel], VSMALL)
         a_T, a_R = tab.factors(ratio)

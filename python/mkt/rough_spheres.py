@@ -73,6 +73,14 @@ def _check(name: str, value: float, ok: bool, valid: str) -> None:
         raise ValueError(f"{name} = {value!r} is out of range: valid is {valid}")
 
 
+def _rho(rho: ArrayLike) -> Array:
+    """ρ = T_r/T as a float array, checked finite and ≥ 0 (ValueError otherwise)."""
+    r = np.asarray(rho, dtype=float)
+    if np.any(~np.isfinite(r)) or np.any(r < 0):
+        raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
+    return r
+
+
 def _check_contact(e: float, mu: float, kt_over_kn: float) -> None:
     _check("e", e, 0.0 < e <= 1.0, "0 < e <= 1")
     _check("mu", mu, mu >= 0.0, "mu >= 0")
@@ -152,9 +160,7 @@ class FrictionalGas:
 
     def factors(self, rho: ArrayLike) -> tuple[Array, Array]:
         """(a_T, a_R) at ρ = T_r/T (module doc; dimensionless)."""
-        rho = np.atleast_1d(np.asarray(rho, dtype=float))
-        if np.any(~np.isfinite(rho)) or np.any(rho < 0):
-            raise ValueError("rho = T_r/T must be finite and >= 0")
+        rho = np.atleast_1d(_rho(rho))
         T = 1.0
         st2 = 2.0 * T + 5.0 * rho * T                        # (n,)
         a = 2.0 * T / st2
@@ -270,9 +276,7 @@ class RotationTable:
 
     def factors(self, rho: ArrayLike) -> tuple[Array, Array]:
         """(a_T, a_R) at ρ ≥ 0 by the table's interpolation (any shape)."""
-        r = np.asarray(rho, dtype=float)
-        if np.any(~np.isfinite(r)) or np.any(r < 0):
-            raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
+        r = _rho(rho)
         return np.interp(r, self.rho, self.a_T), np.interp(r, self.rho, self.a_R)
 
     def segment(self, rho: ArrayLike) -> Array:
@@ -286,9 +290,7 @@ class RotationTable:
         ρ_j ≤ ρ < ρ_(j+1), the end segment's outside the table (where a_R itself is the
         end value). The coefficient the Θ_r equation is linearised with (any ≥ 0 is
         consistent; ChialvoSundaresanClosures.H ``segmentSlope``, same operation order)."""
-        r = np.asarray(rho, dtype=float)
-        if np.any(~np.isfinite(r)) or np.any(r < 0):
-            raise ValueError(f"rho = T_r/T must be finite and >= 0, got {r!r}")
+        r = _rho(rho)
         x, y, j = self.rho, self.a_R, self.segment(r)
         return (y[j + 1] - y[j]) / (x[j + 1] - x[j])
 
@@ -308,6 +310,7 @@ class RotationTable:
         r0, r1, a0, a1 = self.rho[j], self.rho[j + 1], self.a_R[j], self.a_R[j + 1]
         return float(r0 - a0 * (r1 - r0) / (a1 - a0))
 
+    @cached_property
     def steady_rho(self) -> float:
         """Θ_r/Θ that the closure's Θ_r equation without gas and convection settles at
         at fixed Θ (the default Θ_r of :func:`mkt.model.source_terms`):

@@ -108,7 +108,7 @@ class Material:
 @functools.lru_cache(maxsize=64)
 def _steady_rho(e: float, mu: float) -> float:
     """:attr:`Material.rho_r` of the particles (e, μ), computed once per pair."""
-    return rough_spheres.rotation_table(e, mu).steady_rho()
+    return rough_spheres.rotation_table(e, mu).steady_rho
 
 
 def shear_correction(variant: str) -> str:
