@@ -58,6 +58,16 @@ def test_alpha_max_every_step_reads_every_corrector(tmp_path):
     assert got == {"max_alpha": pytest.approx(0.581, abs=1e-15), "t": 2e-4}
     (tmp_path / "log.empty").write_text("Time = 1\nparticles1 fraction, min, max = 0.1 0 0.3\n")
     assert bed.alpha_max_every_step(tmp_path / "log.empty") is None
+    # a resumed run: Allrun keeps the earlier segment as log.<solver>.<epoch>; its
+    # largest α (0.581 at 2e-4 s) is the run's, above the latest segment's 0.57
+    log.rename(tmp_path / "log.twoPhaseEulerFoam.1798127997")
+    log.write_text("Time = 0.0004\nalpha.particles volume fraction = 0.275  "
+                   "Min(alpha.particles) = 0  Max(alpha.particles) = 0.57\n")
+    (tmp_path / "log.twoPhaseEulerFoam.notes").write_text(       # not a segment: ignored
+        "Time = 1\nalpha.particles volume fraction = 0.2  Min(alpha1) = 0  Max(alpha1) = 0.9\n")
+    assert bed.alpha_max_every_step(log) == {"max_alpha": 0.57, "t": 4e-4}
+    assert bed.alpha_max_every_step_resumed(log) == {"max_alpha": pytest.approx(0.581, abs=1e-15),
+                                                     "t": 2e-4}
 
 
 @pytest.mark.parametrize("alpha_at_cell, counted", [(0.59, True), (0.596, False), (0.60, False)])

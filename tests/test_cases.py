@@ -41,7 +41,9 @@ def test_short_bed_run_and_report(name, tmp_path):
     assert 0 < s["max_alpha_every_step"]["t"] <= 0.01
     if name != "fluidisedBedKineticTheory":        # the model's diagnostics (writeDiagnostics)
         f = s["friction_below_onset"]
-        assert f["alphaMinFriction"] == 0.5 and f["cells_below_onset"] > 0
+        # the tutorial's onset: φc(0.3) in fluidisedBed, the stock 0.5 in reactingFluidisedBed
+        assert f["alphaMinFriction"] == {"fluidisedBed": 0.596, "reactingFluidisedBed": 0.5}[name]
+        assert f["cells_below_onset"] > 0
         assert f["cells_with_friction_below_onset"] == 0
         assert s["theta_peak"]["Theta"] == pytest.approx(s["max_Theta"], rel=1e-12)
     if name == "fluidisedBed":
@@ -232,6 +234,92 @@ def test_phase_pressure_force_on_synthetic_fields(tmp_path):
     assert f3[0] == pytest.approx((6.0 - 8.0) / 2, rel=1e-12)
     _write_fv_schemes(d2, '    "interpolate\\(pPrime\\.particles\\)" harmonic;\n')
     assert cases.phase_pressure_force(d2, centres2)[0].size == 0   # not reconstructed
+
+
+def _write_vector_field(path, values):
+    body = "\n".join("(" + " ".join(repr(float(c)) for c in v) + ")" for v in values)
+    path.write_text("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+                    "    class volVectorField;\n    object " + path.name + ";\n}\n"
+                    "dimensions [1 -2 -2 0 0 0 0];\n"
+                    f"internalField nonuniform List<vector>\n{len(values)}\n(\n{body}\n)\n;\n"
+                    "boundaryField\n{\n}\n")
+
+
+def _column_centres(nx, ny, dy):
+    y = (np.arange(ny) + 0.5) * dy
+    x = (np.arange(nx) + 0.5) / nx
+    return np.column_stack([np.tile(x, ny), np.repeat(y, nx), np.zeros(nx * ny)])
+
+
+def test_phase_pressure_force_of_other_schemes_from_the_written_force(tmp_path):
+    """For a scheme the report cannot sum itself (the plug-in's phasePressureSecant, an
+    entry with an argument), F is the column integral of the written force field:
+    with f_y uniform per column, F = f_y L averaged over the columns (by hand). A time
+    without the field is skipped; without any, no F (negative control: the linear sum
+    of the written pPrime would be 250 (α_bottom − α_top) instead)."""
+    _write_fv_schemes(tmp_path, '    "interpolate\\(.*pPrime\\.particles.*\\)" '
+                                'phasePressureSecant particles;\n')
+    assert cases.pprime_interpolation(tmp_path) == "phasePressureSecant"
+    nx, ny, dy = 2, 40, 0.025
+    centres = _column_centres(nx, ny, dy)
+    t = tmp_path / "1"
+    t.mkdir()
+    fy = np.tile([30.0, 50.0], ny)                  # column 1: 30 N/m³, column 2: 50 N/m³
+    _write_vector_field(t / "phasePressureForce.particles",
+                        np.column_stack([np.full(nx * ny, 7.0), fy, np.zeros(nx * ny)]))
+    _write_scalar_field(t / "alpha.particles", np.linspace(0.6, 0.0, nx * ny))
+    _write_scalar_field(t / "pPrime.particles", np.full(nx * ny, 250.0))
+    (tmp_path / "0.5").mkdir()
+    _write_scalar_field(tmp_path / "0.5" / "alpha.particles", np.zeros(nx * ny))
+    tf, f = cases.phase_pressure_force(tmp_path, centres)
+    assert list(tf) == [1.0] and f[0] == pytest.approx(40.0 * ny * dy, rel=1e-12)
+    _write_fv_schemes(tmp_path)                     # linear: the report's own face sum
+    grid = np.linspace(0.6, 0.0, nx * ny).reshape(ny, nx)
+    f_lin = cases.phase_pressure_force(tmp_path, centres)[1][0]
+    assert f_lin == pytest.approx(250.0 * np.mean(grid[0] - grid[-1]), rel=1e-12)
+    assert abs(f_lin - 40.0 * ny * dy) > 10.0
+    _write_fv_schemes(tmp_path, '    "interpolate\\(.*pPrime\\.particles.*\\)" '
+                                'phasePressureSecant particles;\n')
+    (t / "phasePressureForce.particles").unlink()
+    assert cases.phase_pressure_force(tmp_path, centres)[0].size == 0
+
+
+def test_theta_gradient_force_on_synthetic_fields(tmp_path):
+    """F_T = −Σ ρs H ΔΘ per column with zero-gradient end faces. Independent truths:
+    Θ linear in height with ρs H = ps/Θ uniform, F_T = −ρsH (Θ_top cell − Θ_bottom cell)
+    (the face differences telescope); Θ uniform gives 0 whatever ps; a 3-row column by
+    hand. ThetaPressureGradient is read from the coefficients (off when absent)."""
+    nx, ny, dy = 3, 50, 0.02
+    centres = _column_centres(nx, ny, dy)
+    y = centres[:, 1]
+    theta = 0.01 + 0.2 * y
+    t = tmp_path / "2"
+    t.mkdir()
+    _write_scalar_field(t / "Theta.particles", theta)
+    _write_scalar_field(t / "ps.particles", 900.0 * theta)     # ρs H = 900 kg/m³
+    tt, ft = cases.theta_gradient_force(tmp_path, centres)
+    assert list(tt) == [2.0]
+    assert ft[0] == pytest.approx(-900.0 * 0.2 * (ny - 1) * dy, rel=1e-12)
+    _write_scalar_field(t / "Theta.particles", np.full(nx * ny, 0.05))
+    _write_scalar_field(t / "ps.particles", np.linspace(1.0, 500.0, nx * ny))
+    assert cases.theta_gradient_force(tmp_path, centres)[1][0] == pytest.approx(0.0, abs=1e-12)
+    # by hand, one column bottom to top: Θ 0.1, 0.3, 0.0 (ps 50, 30, 0):
+    #   faces 0.1 | 0.2 | 0.15 | 0.0 → ΔΘ 0.1, −0.05, −0.15; ρsH 500, 100, 0
+    #   F_T = −(500·0.1 + 100·(−0.05) + 0) = −45
+    d = tmp_path / "hand"
+    (d / "1").mkdir(parents=True)
+    _write_scalar_field(d / "1" / "Theta.particles", [0.1, 0.3, 0.0])
+    _write_scalar_field(d / "1" / "ps.particles", [50.0, 30.0, 0.0])
+    one = np.array([[0.5, 0.5, 0], [0.5, 1.5, 0], [0.5, 2.5, 0]])
+    assert cases.theta_gradient_force(d, one)[1][0] == pytest.approx(-45.0, rel=1e-12)
+    assert not cases.theta_pressure_gradient_on(d)
+    (d / "constant").mkdir()
+    (d / "constant" / "turbulenceProperties.particles").write_text(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+        "    object turbulenceProperties.particles;\n}\nsimulationType RAS;\n"
+        "RAS\n{\n    RASModel ChialvoSundaresan;\n    ChialvoSundaresanCoeffs\n    {\n"
+        "        ThetaPressureGradient on;\n    }\n}\n")
+    assert cases.theta_pressure_gradient_on(d)
 
 
 def test_load_series_prefers_the_resumed_segment(tmp_path):

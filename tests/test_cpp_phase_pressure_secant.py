@@ -12,8 +12,9 @@ its source (Fr (α − αmin)^η / max(αmax − α, αDeltaMin)^p):
 
 against the face field pPrimef.particles the model writes with writeDiagnostics (the
 fvc::interpolate the solver's phase-pressure term calls), on every interior face of
-reactingFluidisedBed after a few steps from its packed start, where the bed's surface
-and the frictional range α > 0.5 make pPrime steep. Tolerance 1e-10 relative to the
+reactingFluidisedBed after a few steps from its packed start (its own secant entry taken
+out and the frictional onset put at 0.5, below the tutorial's φc), where the bed's
+surface and the frictional range α > 0.5 make pPrime steep. Tolerance 1e-10 relative to the
 face's value (the difference quotient loses about |p|/|Δp| of the 16 digits), on the faces
 with |Δα| > 1e-6 (measured 2026-12-23: 1.4e-12 on 4178 of the 11770 interior faces).
 The negative control: v1912's own face value, the linear mean of the written cell
@@ -30,7 +31,7 @@ import pytest
 
 from cpp_cases.foamcase import (D_PARTICLE, RHO_PARTICLE, ROOT, clone, decompose, latest_time,
                                 lib_path, prepare_bed, read_field, run, run_steps, set_control,
-                                solver_ok)
+                                solver_ok, without_secant)
 from mkt import model
 
 SOLVER = "reactingTwoPhaseEulerFoam"
@@ -64,6 +65,21 @@ def _with_scheme(case: Path, entry: str) -> None:
     f.write_text(text)
 
 
+def _linear_case(case: Path) -> None:
+    """The prepared tutorial as this module's base: the tutorial's own phasePressureSecant
+    entry (and its comment) taken out, so v1912's linear mean is the face value, and the
+    frictional onset at JJ's 0.5 (the tutorials start it at φc(0.3) = 0.596), so that the
+    steep frictional range is on the faces the check compares."""
+    f = case / "system" / "fvSchemes"
+    f.write_text(without_secant(f.read_text()))
+    assert "phasePressureSecant" not in f.read_text()
+    t = case / "constant" / "turbulenceProperties.particles"
+    text, n = re.subn(r"alphaMinFriction\s+[0-9.]+;", f"alphaMinFriction {JJ['alphaMinFriction']};",
+                      t.read_text())
+    assert n == 1
+    t.write_text(text)
+
+
 def _frictional_pressure(a: np.ndarray) -> np.ndarray:
     """v1912 JohnsonJacksonFrictionalStress::frictionalPressure (Pa)."""
     return (JJ["Fr"] * np.maximum(a - JJ["alphaMinFriction"], 0.0) ** JJ["eta"]
@@ -83,6 +99,7 @@ def beds(tmp_path_factory) -> dict[str, Path]:
     and with the default linear interpolation."""
     base = tmp_path_factory.mktemp("secant")
     prepared = prepare_bed(ROOT / "tutorials" / "reactingFluidisedBed", base / "prepared")
+    _linear_case(prepared)
     out = {}
     for name in ("secant", "linear"):
         case = clone(prepared, base / name)
@@ -200,6 +217,7 @@ def test_twoPhaseEulerFoam_needs_the_name_it_interpolates(tmp_path):
     """twoPhaseEulerFoam interpolates D + pPrime under that expression's name: the plain
     key would never be used there, so it is refused with the name to select."""
     case = prepare_bed(ROOT / "tutorials" / "fluidisedBed", tmp_path / "tpef")
+    _linear_case(case)
     _with_scheme(case, SECANT)
     set_control(case, end_time=2e-4, libs=[str(lib_path("twoPhaseEulerFoam"))])
     proc = run(case, ["twoPhaseEulerFoam"], "log.solver", check=False)

@@ -12,9 +12,11 @@ in [φc(μ), φc(0)] — at least the model's jamming point, at most the densest
 packing of Table II (frictionless spheres, 0.636) — and the README names the value
 beside φc(μ). The dictionaries are read with foamlib, as mkt.foam reads fields.
 
-The beds do not pass yet (they keep the stock onset 0.5; the onset at φc stops the
-run at the tutorials' time step and at half of it, see the fluidisedBed README): their
-check is a strict xfail, and a second test pins that the onset is their only problem.
+fluidisedBed starts Johnson–Jackson at φc(0.3) = 0.596 (since 2026-12-24, with the
+solver's phase-pressure term as the secant of the particle pressure and its Θ-gradient
+part applied, see its README). reactingFluidisedBed does not pass yet (it keeps the stock
+onset 0.5; the split N-phase beds are built from it): its check is a strict xfail, and a
+second test pins that the onset is its only problem.
 Controls: a copy with the onset at φc(0.3) = 0.596 passes and with 0.595 fails, an
 ``alphaMax`` above φc(0) fails, ``frictionalStressModel none`` passes.
 """
@@ -77,23 +79,23 @@ def friction_problems(case: Path) -> list[str]:
     return out
 
 
-PENDING = ("the beds still start Johnson-Jackson at alphaMinFriction 0.5 < phic(0.3): "
-           "with 0.596 the bed stops at t = 1.3256 s at the tutorials' deltaT 2e-4, and with "
-           "the default shearRatio at 1.2851 s at 1e-4 "
-           "(fluidisedBed README, 'Enduring contacts and the packing limit')")
+PENDING = ("reactingFluidisedBed still starts Johnson-Jackson at alphaMinFriction 0.5 < "
+           "phic(0.3); the onset at phic with the secant and the Theta-gradient force is "
+           "switched in fluidisedBed only (fluidisedBed README, 'Enduring contacts and the "
+           "packing limit')")
 
 
-@pytest.mark.parametrize("name", [pytest.param(b, marks=pytest.mark.xfail(strict=True, reason=PENDING))
+@pytest.mark.parametrize("name", [b if b == "fluidisedBed" else
+                                  pytest.param(b, marks=pytest.mark.xfail(strict=True, reason=PENDING))
                                   for b in BEDS])
 def test_bed_friction_only_at_or_above_phic(name):
     assert friction_problems(TUTORIALS / name) == []
 
 
-def test_pending_beds_fail_for_the_onset_only():
+def test_pending_bed_fails_for_the_onset_only():
     """What the strict xfail above stands for: the onset below phic, nothing else."""
-    for name in BEDS:
-        assert friction_problems(TUTORIALS / name) == [
-            "alphaMinFriction = 0.5 below phic(0.3) = 0.596 with frictionalStressModel JohnsonJackson"]
+    assert friction_problems(TUTORIALS / "reactingFluidisedBed") == [
+        "alphaMinFriction = 0.5 below phic(0.3) = 0.596 with frictionalStressModel JohnsonJackson"]
 
 
 def _copy(tmp_path: Path, name: str) -> Path:
@@ -107,19 +109,18 @@ def _copy(tmp_path: Path, name: str) -> Path:
 def test_negative_controls(tmp_path):
     tp = "constant/turbulenceProperties.particles"
     at_phic = _copy(tmp_path / "a", "fluidisedBed")
-    edit_once(at_phic / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.596;")
     assert friction_problems(at_phic) == []    # the onset at phic(0.3) passes
     edit_once(at_phic / tp, "alphaMinFriction        0.596;", "alphaMinFriction        0.595;")
     problems = friction_problems(at_phic)
     assert len(problems) == 1 and problems[0].startswith("alphaMinFriction = 0.595 below phic(0.3) = 0.596")
 
     too_dense = _copy(tmp_path / "b", "fluidisedBed")
-    edit_once(too_dense / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.6;")
+    edit_once(too_dense / tp, "alphaMinFriction        0.596;", "alphaMinFriction        0.6;")
     edit_once(too_dense / "constant/phaseProperties", "alphaMax        0.62;", "alphaMax        0.65;")
     assert [p.split(" = ")[0] for p in friction_problems(too_dense)] == [
         "alphaMax of phase particles (phaseProperties)"]
 
     none = _copy(tmp_path / "c", "fluidisedBed")
     edit_once(none / tp, "frictionalStressModel   JohnsonJackson;", "frictionalStressModel   none;")
-    edit_once(none / tp, "alphaMinFriction        0.5;", "alphaMinFriction        0.3;")
+    edit_once(none / tp, "alphaMinFriction        0.596;", "alphaMinFriction        0.3;")
     assert friction_problems(none) == []       # no frictional model: its onset is unused

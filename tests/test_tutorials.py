@@ -3,14 +3,17 @@
 ``fluidisedBedKineticTheory`` is kept as its own tutorial (so that `mkt case compare`
 runs the two side by side), and this test keeps it honest: every file is
 byte-identical to ``fluidisedBed``'s except the particle turbulence model, the README,
-and the controlDict, which may differ only by the plug-in ``libs`` entry (and its
-comment). A negative control shows a one-character edit is caught.
+the controlDict, which may differ only by the plug-in ``libs`` entry (and its comment),
+and fvSchemes, which may differ only by the plug-in's ``phasePressureSecant`` entry (and
+the comment above it; stock kineticTheory has no such scheme and keeps ``linear``). A
+negative control shows a one-character edit is caught.
 """
 from __future__ import annotations
 
 import shutil
 from pathlib import Path
 
+from cpp_cases.foamcase import without_secant
 from mkt.cases import TUTORIALS
 
 NEW, STOCK = "fluidisedBed", "fluidisedBedKineticTheory"
@@ -35,6 +38,10 @@ def _control_without_libs(path: Path) -> list[str]:
             if not ln.startswith("libs") and "the mkt library" not in ln and ln.strip()]
 
 
+def _schemes_without_secant(path: Path) -> list[str]:
+    return [ln for ln in without_secant(path.read_text()).splitlines() if ln.strip()]
+
+
 def differences(a: Path, b: Path) -> list[str]:
     """The files of two bed tutorials that differ where they must not."""
     fa, fb = _files(a), _files(b)
@@ -42,6 +49,9 @@ def differences(a: Path, b: Path) -> list[str]:
     for rel in sorted(fa & fb - MAY_DIFFER):
         if rel == "system/controlDict":
             if _control_without_libs(a / rel) != _control_without_libs(b / rel):
+                bad.append(rel)
+        elif rel == "system/fvSchemes":
+            if _schemes_without_secant(a / rel) != _schemes_without_secant(b / rel):
                 bad.append(rel)
         elif (a / rel).read_bytes() != (b / rel).read_bytes():
             bad.append(rel)
@@ -63,4 +73,7 @@ def test_negative_control(tmp_path):
     fv = copy / "system" / "fvSolution"
     fv.write_text(fv.read_text().replace("1e-", "2e-", 1))
     (copy / "system" / "extra").write_text("x")
-    assert differences(TUTORIALS / NEW, copy) == ["system/extra", "system/fvSolution"]
+    sc = copy / "system" / "fvSchemes"
+    sc.write_text(sc.read_text().replace("default     linear;", "default     midPoint;", 1))
+    assert differences(TUTORIALS / NEW, copy) == ["system/extra", "system/fvSchemes",
+                                                  "system/fvSolution"]

@@ -233,6 +233,19 @@ def assert_keyword_refused(proc: subprocess.CompletedProcess, keyword: str,
     assert message in proc.stdout, proc.stdout[-3000:]
 
 
+def without_secant(text: str) -> str:
+    """An fvSchemes text without its ``phasePressureSecant`` entries and the comment
+    lines right above each (the face value of pPrime then v1912's ``default``)."""
+    kept: list[str] = []
+    for ln in text.splitlines(keepends=True):
+        if "phasePressureSecant" in ln:
+            while kept and kept[-1].lstrip().startswith("//"):
+                kept.pop()
+            continue
+        kept.append(ln)
+    return "".join(kept)
+
+
 def edit_once(path: Path, old: str, new: str) -> None:
     """Replace the one occurrence of ``old`` in a case file (fails if not exactly one)."""
     s = path.read_text()

@@ -26,7 +26,8 @@ from ..foam import load_series
 from .bed import (G, HEIGHT_THRESHOLD, MIN_SERIES, bed_height, bed_summary,
                   bed_weight_per_area, dp_over_weight, gas_head, phase_pressure_force,
                   pooled_dp_over_weight, pooled_time_average, pprime_interpolation,
-                  pressure_drop, pressure_drop_series)
+                  pressure_drop, pressure_drop_series, theta_gradient_force,
+                  theta_pressure_gradient_on)
 from .cli import add_subparser
 from .bed_report import pooled_figure, report
 from .budget import momentum_budget, phase_pressure_force_series
@@ -37,4 +38,5 @@ __all__ = ["CASES", "TUTORIALS", "CaseInfo", "case_info", "run_case", "load_seri
            "dp_over_weight", "gas_head", "phase_pressure_force", "pooled_dp_over_weight",
            "pooled_time_average", "pprime_interpolation", "pressure_drop",
            "pressure_drop_series", "pooled_figure", "report", "add_subparser",
-           "momentum_budget", "phase_pressure_force_series"]
+           "momentum_budget", "phase_pressure_force_series", "theta_gradient_force",
+           "theta_pressure_gradient_on"]

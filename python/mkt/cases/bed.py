@@ -25,8 +25,12 @@ Definitions (see also tutorials/*/README.md):
   the written snapshots; reported beside Δp as a diagnostic (the other terms of the
   mixture momentum balance — solids stress on the inlet face, acceleration — are not
   measured);
+* Θ-gradient force F_T: the upward force per area of −ρs H ∇Θ, the part of the kinetic
+  pressure's gradient that pPrime ∇α leaves out (:func:`theta_gradient_force`, from the
+  written ``ps`` and Θ); the solids feel it only with ``ThetaPressureGradient on``;
 * state diagnostics: the largest α over every corrector of every time step, from the
-  solver log (:func:`alpha_max_every_step`; the written fields miss excursions between
+  solver log and the logs of a resumed run's earlier segments
+  (:func:`alpha_max_every_step_resumed`; the written fields miss excursions between
   writes), the frictional viscosity below the frictional onset alphaMinFriction
   (:func:`friction_below_onset`, from the written ``nuFric``) and the hottest written
   cell with its local state (:func:`theta_peak`).
@@ -206,8 +210,16 @@ def pprime_interpolation(run: Path) -> str:
             continue
         pattern = key.strip('"')
         if any(re.fullmatch(pattern, n) or n == pattern for n in PPRIME_INTERPOLATION_NAMES):
-            return str(value).split()[0]
-    return str(schemes["default"]).split()[0]
+            return _scheme_name(value)
+    return _scheme_name(schemes["default"])
+
+
+def _scheme_name(value: Any) -> str:
+    """The scheme's name of an interpolationSchemes entry: its first word (foamlib gives
+    an entry with arguments, e.g. ``phasePressureSecant particles``, as a tuple)."""
+    if isinstance(value, (tuple, list)):
+        value = value[0]
+    return str(value).split()[0]
 
 
 def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -220,8 +232,11 @@ def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
     as fvSchemes says: the average of the two cells for ``linear``, the smaller one for
     ``localMin``; no contribution from the inlet and outlet faces, where α is
     zero-gradient), averaged over the columns. Read at the written times that hold
-    ``pPrime.particles`` (``writeDiagnostics on`` in the ChialvoSundaresan RAS model);
-    empty arrays otherwise, and for other interpolation schemes. In the time-averaged
+    ``pPrime.particles`` (``writeDiagnostics on`` in the ChialvoSundaresan RAS model).
+    For any other scheme (e.g. the plug-in's ``phasePressureSecant``) F is the column
+    integral Σ f_y Δy of the written force field ``phasePressureForce.particles`` (the
+    solvers' face force reconstructed to the cells, docs/cpp.md; its volume integral is
+    the total force), where the run writes it; empty arrays otherwise. In the time-averaged
     mixture momentum balance of a bed, W = Δp + F + (the solids stress on the inlet
     face and the wall shear, not computed here). Not
     meaningful where α exceeds φc: pPrime of the regularised branch is ~1e7 Pa and
@@ -230,22 +245,26 @@ def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
     from foamlib import FoamFieldFile
 
     scheme = pprime_interpolation(run)
-    if scheme not in ("linear", "localMin"):
-        return np.array([]), np.array([])
-
-    x = np.round(centres[:, 0], 10)
-    y = np.round(centres[:, 1], 10)
-    xs, ix = np.unique(x, return_inverse=True)
-    ys, iy = np.unique(y, return_inverse=True)
-    if len(xs) * len(ys) != len(centres):
+    grid = _column_grid(centres)
+    if grid is None:
         return np.array([]), np.array([])          # not a structured 2D mesh
+    shape, ix, iy, dy = grid
     ts, fs = [], []
     for p in foam.time_dirs(run):
+        if scheme not in ("linear", "localMin"):
+            ff = p / "phasePressureForce.particles"
+            if dy is None or not ff.exists():
+                continue
+            grid_f = np.zeros(shape)
+            grid_f[iy, ix] = foam.read_field(ff, len(centres))[:, 1]
+            ts.append(float(p.name))
+            fs.append(float(np.mean(np.sum(grid_f, axis=0)) * dy))
+            continue
         fp, fa = p / "pPrime.particles", p / "alpha.particles"
         if not (fp.exists() and fa.exists()):
             continue
-        grid_p = np.zeros((len(ys), len(xs)))
-        grid_a = np.zeros((len(ys), len(xs)))
+        grid_p = np.zeros(shape)
+        grid_a = np.zeros(shape)
         grid_p[iy, ix] = np.asarray(FoamFieldFile(fp).internal_field, dtype=float)
         grid_a[iy, ix] = np.asarray(FoamFieldFile(fa).internal_field, dtype=float)
         if scheme == "linear":
@@ -255,6 +274,66 @@ def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
         ts.append(float(p.name))
         fs.append(float(np.mean(np.sum(pf * (grid_a[:-1] - grid_a[1:]), axis=0))))
     return np.array(ts), np.array(fs)
+
+
+def _column_grid(centres: np.ndarray) -> tuple[tuple[int, int], np.ndarray, np.ndarray,
+                                                float | None] | None:
+    """(shape (rows, columns), column and row index of each cell, the row spacing Δy
+    where the rows are uniformly spaced, else None) of a structured 2-D mesh; None for
+    any other mesh."""
+    xs, ix = np.unique(np.round(centres[:, 0], 10), return_inverse=True)
+    ys, iy = np.unique(np.round(centres[:, 1], 10), return_inverse=True)
+    if len(xs) * len(ys) != len(centres):
+        return None
+    gaps = np.diff(ys)
+    dy = (float(np.mean(gaps)) if gaps.size and np.allclose(gaps, gaps[0], rtol=1e-6, atol=0)
+          else None)
+    return (len(ys), len(xs)), ix, iy, dy
+
+
+def theta_gradient_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(t, F_T): the upward force per bed area of −ρs H ∇Θ on the solids, at the written
+    times that hold ``ps.particles`` and ``Theta.particles`` (``writeDiagnostics on``).
+
+    The kinetic pressure p = ρs H Θ (Eq. 1) has the gradient pPrime ∇α + ρs H ∇Θ (at the
+    cell's γ̇); the solvers apply only the first, and ``ThetaPressureGradient on`` adds
+    the second as a cell force (docs/cpp.md). F_T = −Σ_rows (ps/Θ) (Θ_above face −
+    Θ_below face), per column and averaged over the columns, with the face values the
+    mean of the two cells and the end faces the end cell's (zero gradient, as Θ at the
+    inlet and outlet; OpenFOAM's Gauss linear gradient on a uniform mesh). ps/Θ is ρs H
+    where Θ > 0 (ps is the kinetic pressure), 0 elsewhere. A uniform mesh in the
+    vertical only; empty arrays otherwise. Where Θ grows upward F_T < 0: it pulls the
+    solids down, and without it the solvers' F carries that much more of the weight."""
+    grid = _column_grid(centres)
+    if grid is None or grid[3] is None:
+        return np.array([]), np.array([])
+    shape, ix, iy, _dy = grid
+    ts, fs = [], []
+    for p in foam.time_dirs(run):
+        fp, ft = p / "ps.particles", p / "Theta.particles"
+        if not (fp.exists() and ft.exists()):
+            continue
+        ps, th = np.zeros(shape), np.zeros(shape)
+        ps[iy, ix] = foam.read_field(fp, len(centres))
+        th[iy, ix] = foam.read_field(ft, len(centres))
+        rho_h = np.divide(ps, th, out=np.zeros(shape), where=th > 0)
+        faces = np.vstack([th[:1], 0.5 * (th[1:] + th[:-1]), th[-1:]])
+        ts.append(float(p.name))
+        fs.append(float(-np.mean(np.sum(rho_h * np.diff(faces, axis=0), axis=0))))
+    return np.array(ts), np.array(fs)
+
+
+def theta_pressure_gradient_on(run: Path) -> bool:
+    """Whether the particle phase's ChialvoSundaresan model applies ρs H ∇Θ
+    (``ThetaPressureGradient`` in its coefficients; off when absent)."""
+    from foamlib import FoamFile
+
+    f = run / "constant" / "turbulenceProperties.particles"
+    if not f.exists():
+        return False
+    ras = FoamFile(f).get("RAS", {})
+    value = ras.get(f"{ras.get('RASModel')}Coeffs", {}).get("ThetaPressureGradient", False)
+    return str(value).lower() in ("on", "yes", "true", "1")
 
 
 def _solids_mass_and_weight(run: Path, rho_g: float) -> tuple[np.ndarray, float]:
@@ -373,6 +452,17 @@ def alpha_max_every_step(log: Path) -> dict[str, float] | None:
                 if m and float(m.group(1)) > best:
                     best, t_best = float(m.group(1)), t
     return None if best == -math.inf else {"max_alpha": best, "t": t_best}
+
+
+def alpha_max_every_step_resumed(log: Path) -> dict[str, float] | None:
+    """:func:`alpha_max_every_step` over the solver log and the earlier segments' logs
+    that the tutorials' Allrun keeps when a run is resumed (``log.<solver>.<epoch>``),
+    so that a resumed run's largest α is that of the whole run. A segment interrupted
+    after its last write also counts the steps the resumed run then repeats."""
+    segments = [log, *sorted(log.parent.glob(log.name + ".*"))]
+    found = [r for r in (alpha_max_every_step(f) for f in segments
+                         if f.suffix[1:].isdigit() or f == log) if r is not None]
+    return max(found, key=lambda r: r["max_alpha"]) if found else None
 
 
 def _frictional_onset(run: Path) -> float | None:
@@ -512,6 +602,11 @@ def bed_summary(run: Path, t_start: float | None = None,
             # snapshots 1/writeInterval apart, treated as independent: a lower bound
             "dp_plus_F_naive_standard_error": float(np.std(bal, ddof=1) / math.sqrt(len(bal))),
         })
+    tt, ftheta = theta_gradient_force(run, centres)
+    sel_t = tt >= t_start
+    if np.count_nonzero(sel_t) >= 2:
+        out["theta_gradient_force_mean_Pa"] = float(np.mean(ftheta[sel_t]))
+        out["theta_gradient_force_applied"] = theta_pressure_gradient_on(run)
     for key, value in (("theta_peak", theta_peak(run, centres, scan)),
                        ("friction_below_onset", friction_below_onset(run, times, alphas))):
         if value is not None:
@@ -519,7 +614,7 @@ def bed_summary(run: Path, t_start: float | None = None,
     logs = sorted(run.glob("log.*Foam"))
     if logs:
         out.update(foam.execution(logs[0]))
-        every = alpha_max_every_step(logs[0])
+        every = alpha_max_every_step_resumed(logs[0])
         if every is not None:
             out["max_alpha_every_step"] = every
     return out

@@ -200,6 +200,10 @@ def _print_summaries(summaries: dict[str, Any]) -> None:
             print(f"  phase-pressure force F = {s['phase_pressure_force_mean_Pa']:.0f} Pa "
                   f"({s['phase_pressure_force_snapshots']} snapshots), "
                   f"(dp + F)/weight = {s['dp_plus_F_over_weight']:.3f}")
+        if "theta_gradient_force_mean_Pa" in s:
+            print(f"  Theta-gradient force F_T = {s['theta_gradient_force_mean_Pa']:.0f} Pa "
+                  f"(-rho_s H grad Theta; "
+                  f"{'applied: ThetaPressureGradient on' if s['theta_gradient_force_applied'] else 'not applied: ThetaPressureGradient off'})")
         if "min_Theta" in s:
             print(f"  Theta in [{s['min_Theta']:.3g}, {s['max_Theta']:.3g}] m2/s2, "
                   f"{'all fields finite' if s['finite'] else 'NON-FINITE VALUES'}")
