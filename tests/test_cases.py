@@ -53,7 +53,7 @@ def test_short_bed_run_and_report(name, tmp_path):
 def _check_written_pPrime(time_dir):
     """The diagnostic pPrime (force balance of the report) is ρs Θ ∂H/∂φ of mkt.model
     (Eq. 1 with the default shearCorrection's g0, at the written Θ and γ̇) where the
-    Johnson–Jackson part is zero (α below alphaMinFriction 0.5)."""
+    Johnson–Jackson part is zero (α < 0.49, below the tutorial's alphaMinFriction)."""
     from foamlib import FoamFieldFile
 
     from mkt import model
