@@ -242,8 +242,6 @@ def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
     meaningful where α exceeds φc: pPrime of the regularised branch is ~1e7 Pa and
     more, and the written digits of α do not resolve the differences it multiplies.
     """
-    from foamlib import FoamFieldFile
-
     scheme = pprime_interpolation(run)
     grid = _column_grid(centres)
     if grid is None:
@@ -265,8 +263,8 @@ def phase_pressure_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
             continue
         grid_p = np.zeros(shape)
         grid_a = np.zeros(shape)
-        grid_p[iy, ix] = np.asarray(FoamFieldFile(fp).internal_field, dtype=float)
-        grid_a[iy, ix] = np.asarray(FoamFieldFile(fa).internal_field, dtype=float)
+        grid_p[iy, ix] = foam.read_field(fp, len(centres))
+        grid_a[iy, ix] = foam.read_field(fa, len(centres))
         if scheme == "linear":
             pf = 0.5 * (grid_p[1:] + grid_p[:-1])   # uniform mesh: weights 1/2
         else:
@@ -323,16 +321,22 @@ def theta_gradient_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
     return np.array(ts), np.array(fs)
 
 
-def theta_pressure_gradient_on(run: Path) -> bool:
-    """Whether the particle phase's ChialvoSundaresan model applies ρs H ∇Θ
-    (``ThetaPressureGradient`` in its coefficients; off when absent)."""
+def _particle_coeffs(run: Path) -> dict[str, Any]:
+    """The ``<RASModel>Coeffs`` of the particle phase's RAS model (empty when the case has
+    no constant/turbulenceProperties.particles or no such entry)."""
     from foamlib import FoamFile
 
     f = run / "constant" / "turbulenceProperties.particles"
     if not f.exists():
-        return False
+        return {}
     ras = FoamFile(f).get("RAS", {})
-    value = ras.get(f"{ras.get('RASModel')}Coeffs", {}).get("ThetaPressureGradient", False)
+    return ras.get(f"{ras.get('RASModel')}Coeffs", {})
+
+
+def theta_pressure_gradient_on(run: Path) -> bool:
+    """Whether the particle phase's ChialvoSundaresan model applies ρs H ∇Θ
+    (``ThetaPressureGradient`` in its coefficients; off when absent)."""
+    value = _particle_coeffs(run).get("ThetaPressureGradient", False)
     return str(value).lower() in ("on", "yes", "true", "1")
 
 
@@ -468,13 +472,7 @@ def alpha_max_every_step_resumed(log: Path) -> dict[str, float] | None:
 def _frictional_onset(run: Path) -> float | None:
     """alphaMinFriction of the particle phase's RAS model (None without a frictional
     stress model, or for a case that is not a two-phase bed)."""
-    from foamlib import FoamFile
-
-    f = run / "constant" / "turbulenceProperties.particles"
-    if not f.exists():
-        return None
-    ras = FoamFile(f).get("RAS", {})
-    coeffs = ras.get(f"{ras.get('RASModel')}Coeffs", {})
+    coeffs = _particle_coeffs(run)
     if coeffs.get("frictionalStressModel", "none") == "none" or "alphaMinFriction" not in coeffs:
         return None
     return float(coeffs["alphaMinFriction"])
