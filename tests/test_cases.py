@@ -401,6 +401,10 @@ def test_case_cli_errors(capsys):
     assert "'x' is not a number" in capsys.readouterr().err
     assert main(["case", "report", "fluidisedBed", "--run-dir", run, "--pool", "/nonexistent:1"]) == 2
     assert "/nonexistent" in capsys.readouterr().err
+    assert main(["case", "split-check", "--end-time", "0"]) == 2
+    assert "--end-time = 0.0 must be > 0" in capsys.readouterr().err
+    assert main(["case", "split-check", "--write-interval", "-1"]) == 2
+    assert "--write-interval = -1.0 must be > 0" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("name", ["fluidisedBed", "reactingFluidisedBed"])

@@ -277,12 +277,16 @@ def test_split_phase_invariance_first_steps(tmp_path):
     identical phases stay bit-identical to each other. ~25 s."""
     from mkt.cases.multiphase import SPLIT_PHASES, run_split_check
 
-    res = run_split_check(tmp_path, end_time=0.002, write_interval=0.002, progress=False)
-    assert res["checked_times"] == [0.002]
-    split = tmp_path / "split" / "0.002"
+    from foamlib import FoamFile
+
+    res = run_split_check(tmp_path, progress=False)      # 10 steps of the tutorials' Δt
+    dt = float(FoamFile(TUTORIAL / "system" / "controlDict")["deltaT"])
+    assert res["checked_times"] == [pytest.approx(10 * dt)]
+    t = time_dirs(tmp_path / "split")[-1]
+    split = tmp_path / "split" / t
     for f in ("alpha", "Theta"):
-        a = read_field(tmp_path / "split", "0.002", f"{f}.{SPLIT_PHASES[0]}")
-        b = read_field(tmp_path / "split", "0.002", f"{f}.{SPLIT_PHASES[1]}")
+        a = read_field(tmp_path / "split", t, f"{f}.{SPLIT_PHASES[0]}")
+        b = read_field(tmp_path / "split", t, f"{f}.{SPLIT_PHASES[1]}")
         assert np.array_equal(a, b), f
     assert split.is_dir()
     # the two-phase solver's alpha algorithm differs (implicit phase pressure): a larger
@@ -313,8 +317,7 @@ def test_split_check_fails_with_the_stock_drag(tmp_path, monkeypatch):
     assert s.count("type            GidaspowErgunWenYuSummed;") == 2
     pp.write_text(s.replace("GidaspowErgunWenYuSummed;", "GidaspowErgunWenYu;"))
     monkeypatch.setattr(case_run, "TUTORIALS", tut)
-    res = run_split_check(tmp_path / "work", end_time=0.002, write_interval=0.002,
-                          progress=False)
+    res = run_split_check(tmp_path / "work", progress=False)
     assert not res["passed"]
     assert res["vs_one_phase_multiphase"][0]["alpha_sum_max_abs"] > 10 * SPLIT_TOLERANCE[
         "alpha_sum_max_abs"]

@@ -58,11 +58,13 @@ def test_smooth_spheres_bed_is_shear_ratio(beds):
     (a, t), (b, tb) = beds[(0.0, False)], beds[(0.0, True)]
     assert t == tb
     # round-off (Γ's operation order differs), grown through the iterative solvers:
-    # measured 3.7e-9 (α), 7.0e-8 (U), 2.6e-10 (Θ), 4.8e-11 (p) after 10 steps; with
-    # friction the option moves α by 3.5e-5 and Θ by 5 % (below)
+    # largest |difference| / largest |field| after 10 steps, measured 2026-12-24 with the
+    # tutorial's settings (secant face value, faceMomentum, onset at φc): 2.9e-8 (α),
+    # 7.1e-7 (U), 1.6e-9 (Θ), 1.9e-10 (p); with friction the option moves α by 1.2e-4,
+    # U by 2.5e-2 and Θ by 9 % (below). The bound sits between the two.
     for name in ("alpha.particles", "U.particles", "Theta.particles", "p"):
         x, y = read_field(a, t, name), read_field(b, t, name)
-        assert np.max(np.abs(x - y)) <= 1e-6 * np.max(np.abs(x)), name
+        assert np.max(np.abs(x - y)) <= 1e-5 * np.max(np.abs(x)), name
     tr = read_field(b, t, "Theta_r.particles")
     assert np.all(np.isfinite(tr)) and tr.min() >= 0.0
     assert tr.max() <= THETA0 * (1 + 1e-9)          # no source: convected and damped only

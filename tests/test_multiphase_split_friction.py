@@ -156,3 +156,23 @@ def test_the_shipped_split_bed_has_the_reference_thresholds_over_two():
 def test_split_thresholds_bad_number_of_phases():
     with pytest.raises(ValueError, match="n = 0"):
         split_thresholds({"Prt": 1.0}, 0)
+
+
+def test_split_check_refuses_tutorials_of_different_time_steps(tmp_path, monkeypatch):
+    """The split bed is compared step by step with the one-phase bed: a split tutorial
+    with another deltaT is refused before anything runs (the check's default end time
+    is 10 of the tutorials' steps)."""
+    import mkt.cases.run as case_run
+    from mkt.cases.multiphase import run_split_check
+
+    tut = tmp_path / "tutorials"
+    for name in ("reactingFluidisedBed", "multiphaseFluidisedBed"):
+        shutil.copytree(TUTORIALS / name / "system", tut / name / "system")
+    control = tut / "multiphaseFluidisedBed" / "system" / "controlDict"
+    text = control.read_text()
+    assert text.count("deltaT          0.0002;") == 1
+    control.write_text(text.replace("deltaT          0.0002;", "deltaT          0.0001;"))
+    monkeypatch.setattr(case_run, "TUTORIALS", tut)
+    with pytest.raises(ValueError, match="the tutorials' deltaT differ"):
+        run_split_check(tmp_path / "work", progress=False)
+    assert not (tmp_path / "work").exists()

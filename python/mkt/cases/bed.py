@@ -289,7 +289,9 @@ def _column_grid(centres: np.ndarray) -> tuple[tuple[int, int], np.ndarray, np.n
     return (len(ys), len(xs)), ix, iy, dy
 
 
-def theta_gradient_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def theta_gradient_force(run: Path, centres: np.ndarray,
+                         thetas: dict[str, np.ndarray] | None = None
+                         ) -> tuple[np.ndarray, np.ndarray]:
     """(t, F_T): the upward force per bed area of −ρs H ∇Θ on the solids, at the written
     times that hold ``ps.particles`` and ``Theta.particles`` (``writeDiagnostics on``).
 
@@ -301,7 +303,8 @@ def theta_gradient_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
     inlet and outlet; OpenFOAM's Gauss linear gradient on a uniform mesh). ps/Θ is ρs H
     where Θ > 0 (ps is the kinetic pressure), 0 elsewhere. A uniform mesh in the
     vertical only; empty arrays otherwise. Where Θ grows upward F_T < 0: it pulls the
-    solids down, and without it the solvers' F carries that much more of the weight."""
+    solids down, and without it the solvers' F carries that much more of the weight.
+    ``thetas``: Θ by time-folder name (:func:`_theta_scan`'s) when the caller has read it."""
     grid = _column_grid(centres)
     if grid is None or grid[3] is None:
         return np.array([]), np.array([])
@@ -313,7 +316,8 @@ def theta_gradient_force(run: Path, centres: np.ndarray) -> tuple[np.ndarray, np
             continue
         ps, th = np.zeros(shape), np.zeros(shape)
         ps[iy, ix] = foam.read_field(fp, len(centres))
-        th[iy, ix] = foam.read_field(ft, len(centres))
+        th[iy, ix] = (thetas[p.name] if thetas is not None and p.name in thetas
+                      else foam.read_field(ft, len(centres)))
         rho_h = np.divide(ps, th, out=np.zeros(shape), where=th > 0)
         faces = np.vstack([th[:1], 0.5 * (th[1:] + th[:-1]), th[-1:]])
         ts.append(float(p.name))
@@ -509,18 +513,20 @@ def friction_below_onset(run: Path, times: np.ndarray,
             "cells_with_friction_below_onset": n_cells, "max_nuFric_below_onset": worst}
 
 
-def _theta_scan(run: Path, n: int) -> tuple[list[tuple[float, float]], tuple | None]:
+def _theta_scan(run: Path, n: int) -> tuple[list[tuple[float, float]], tuple | None,
+                                             dict[str, np.ndarray]]:
     """One pass over the written ``Theta.particles``: (min, max) at every written time,
-    and (time folder, cell, value) of the largest value (None if Θ is not written)."""
-    extremes, best = [], None
+    (time folder, cell, value) of the largest value (None if Θ is not written), and the
+    fields by time-folder name (for :func:`theta_gradient_force`)."""
+    extremes, best, fields = [], None, {}
     for p in foam.time_dirs(run):
         if (p / "Theta.particles").exists():
-            th = foam.read_field(p / "Theta.particles", n)
+            th = fields[p.name] = foam.read_field(p / "Theta.particles", n)
             i = int(np.argmax(th))
             extremes.append((float(np.min(th)), float(th[i])))
             if best is None or th[i] > best[2]:
                 best = (p, i, float(th[i]))
-    return extremes, best
+    return extremes, best, fields
 
 
 def theta_peak(run: Path, centres: np.ndarray, scan: tuple | None = None) -> dict[str, Any] | None:
@@ -600,7 +606,7 @@ def bed_summary(run: Path, t_start: float | None = None,
             # snapshots 1/writeInterval apart, treated as independent: a lower bound
             "dp_plus_F_naive_standard_error": float(np.std(bal, ddof=1) / math.sqrt(len(bal))),
         })
-    tt, ftheta = theta_gradient_force(run, centres)
+    tt, ftheta = theta_gradient_force(run, centres, scan[2])
     sel_t = tt >= t_start
     if np.count_nonzero(sel_t) >= 2:
         out["theta_gradient_force_mean_Pa"] = float(np.mean(ftheta[sel_t]))

@@ -163,9 +163,9 @@ def _cmd_split_check(args: argparse.Namespace) -> int:
     """The split-phase invariance of the N-phase library (multiphaseFluidisedBed)."""
     from .multiphase import run_split_check
 
-    if not args.end_time > 0 or not args.write_interval > 0:
-        raise ValueError(f"--end-time = {args.end_time} and --write-interval = "
-                         f"{args.write_interval} must be > 0")
+    for flag, value in (("--end-time", args.end_time), ("--write-interval", args.write_interval)):
+        if value is not None and not value > 0:
+            raise ValueError(f"{flag} = {value} must be > 0")
     res = run_split_check(Path(args.runs), args.end_time, args.write_interval,
                           progress=not args.quiet)
     out = Path(args.out)
@@ -272,9 +272,10 @@ def add_subparser(subparsers: argparse._SubParsersAction) -> None:
                                    "phases) for the first steps and compare summed alpha, "
                                    "pressure drop and Theta (tolerance: "
                                    "mkt.cases.multiphase.SPLIT_TOLERANCE); exit 1 if outside.")
-    q.add_argument("--end-time", type=float, default=0.002,
-                   help="simulated end time, s (default 0.002 = 10 steps)")
-    q.add_argument("--write-interval", type=float, default=0.002, help="write interval, s")
+    q.add_argument("--end-time", type=float, default=None,
+                   help="simulated end time, s (default: 10 steps of the tutorials' deltaT)")
+    q.add_argument("--write-interval", type=float, default=None,
+                   help="write interval, s (default: the end time)")
     q.add_argument("--runs", default=str(ROOT / "runs" / "split-check"),
                    help="folder for the three runs (default runs/split-check)")
     q.add_argument("--out", default=str(ROOT / "reports" / "split-check"),

@@ -571,17 +571,29 @@ in-bed Θ difference measured at 8 digits (1e-7). Negative control: the stock dr
 fails them (tests/test_cpp_multiphase.py)."""
 
 
-def run_split_check(work: Path, end_time: float = 0.002, write_interval: float = 0.002,
+def run_split_check(work: Path, end_time: float | None = None,
+                    write_interval: float | None = None,
                     progress: bool = True) -> dict[str, Any]:
     """Run ``reactingFluidisedBed`` (reactingTwoPhaseEulerFoam), the one-phase bed in
     reactingMultiphaseEulerFoam and ``multiphaseFluidisedBed`` to ``end_time`` in
     ``work``/{reacting,one,split}; return the invariance rows against both references
     and whether the stated tolerance holds (against the one-phase N-phase bed, at the
-    written times up to SPLIT_TOLERANCE["steps"] steps)."""
+    written times up to SPLIT_TOLERANCE["steps"] steps). ``end_time`` defaults to those
+    steps of the tutorials' time step, ``write_interval`` to ``end_time``; ValueError if
+    the two tutorials' time steps differ."""
     from .run import TUTORIALS, _set_entry, run_case
 
     from foamlib import FoamFile
 
+    steps = {name: float(FoamFile(TUTORIALS / name / "system" / "controlDict")["deltaT"])
+             for name in ("reactingFluidisedBed", "multiphaseFluidisedBed")}
+    if len(set(steps.values())) != 1:
+        raise ValueError(f"split check: the tutorials' deltaT differ ({steps}); the split "
+                         "bed is compared step by step with the one-phase bed")
+    if end_time is None:
+        end_time = SPLIT_TOLERANCE["steps"] * steps["multiphaseFluidisedBed"]
+    if write_interval is None:
+        write_interval = end_time
     work = Path(work).resolve()
     work.mkdir(parents=True, exist_ok=True)
     # compare like with like: the split bed's Johnson-Jackson stress is the one-phase
