@@ -619,7 +619,7 @@ def run_split_check(work: Path, end_time: float | None = None,
     vs_one = split_invariance(one, work / "split")
     vs_reacting = split_invariance(work / "reacting", work / "split")
 
-    dt = float(FoamFile(control)["deltaT"])
+    dt = steps["reactingFluidisedBed"]           # the one-phase case is its copy
     tol = SPLIT_TOLERANCE
     early = [r for r in vs_one if r["t"] <= tol["steps"] * dt * (1 + 1e-9)]
     theta_bed = []
