@@ -78,6 +78,11 @@ CASES = [
      "conductivityCorrection"),
     ("shearCorrection_unknown", _ras(OK + "        shearCorrection tableI;\n"),
      "shearCorrection"),
+    ("ThetaPressureCoupling_unknown",
+     _ras(OK + "        ThetaPressureGradient on;\n        ThetaPressureCoupling implicitt;\n"),
+     "ThetaPressureCoupling"),
+    ("ThetaPressureCoupling_implicit_without_the_gradient",
+     _ras(OK + "        ThetaPressureCoupling implicit;\n"), "ThetaPressureCoupling"),
     # shearRatioRoughSpheres (beyond the paper): its table of the particle pair
     ("rotationTable_not_a_dictionary",
      _ras(OK + "        shearCorrection shearRatioRoughSpheres;\n"

@@ -94,6 +94,17 @@ namespace
 }
 
 
+const Foam::Enum
+<
+    Foam::RASModels::ChialvoSundaresanModel::ThetaPressureCouplingType
+>
+Foam::RASModels::ChialvoSundaresanModel::ThetaPressureCouplingNames
+({
+    {ThetaPressureCouplingType::explicitCoupling, "explicit"},
+    {ThetaPressureCouplingType::implicitCoupling, "implicit"}
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::RASModels::ChialvoSundaresanModel::readCoeffs()
@@ -103,6 +114,31 @@ void Foam::RASModels::ChialvoSundaresanModel::readCoeffs()
     equilibrium_ = dict.getOrDefault<Switch>("equilibrium", false);
     ThetaPressureGradient_ =
         dict.getOrDefault<Switch>("ThetaPressureGradient", false);
+    ThetaPressureImplicit_ =
+        mkt::getEnumOrDefault
+        (
+            dict,
+            "ThetaPressureCoupling",
+            ThetaPressureCouplingNames,
+            ThetaPressureCouplingType::explicitCoupling
+        )
+     == ThetaPressureCouplingType::implicitCoupling;
+    if (ThetaPressureImplicit_ && !ThetaPressureGradient_)
+    {
+        mkt::fatalKeyword
+        (
+            dict,
+            "ThetaPressureCoupling",
+            "ThetaPressureCoupling implicit needs ThetaPressureGradient on"
+            " (it is the implicit part of that force); valid with"
+            " ThetaPressureGradient off is explicit"
+        );
+    }
+    // zetaTheta.<phase> is written (writeDiagnostics on) only where it is used
+    zetaTheta_.writeOpt() =
+        (writeDiagnostics_ && ThetaPressureImplicit_)
+      ? IOobject::AUTO_WRITE
+      : IOobject::NO_WRITE;
     coeffs_.readConductivityCorrection(dict);
 
     // The packing limit and the onset of the frictional stress model:
@@ -446,6 +482,7 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
 
     equilibrium_(false),
     ThetaPressureGradient_(false),
+    ThetaPressureImplicit_(false),
     alphaMax_("alphaMax", dimless, 1),
     alphaMinFriction_("alphaMinFriction", dimless, 1),
     residualAlpha_("residualAlpha", dimless, 1e-4),
@@ -549,6 +586,13 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
         dimensionedVector(dimPressure/dimLength, Zero)
     ),
 
+    zetaTheta_
+    (
+        diagIO("zetaTheta", phase, U.mesh(), writeDiagnostics_),
+        U.mesh(),
+        dimensionedScalar(dimDensity*dimViscosity, Zero)
+    ),
+
     Theta_r_(nullptr),
 
     GammaR_
@@ -634,6 +678,8 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
                    coeffs_.conductivityCorrection()
                ]
             << ", ThetaPressureGradient " << ThetaPressureGradient_
+            << ", ThetaPressureCoupling "
+            << (ThetaPressureImplicit_ ? "implicit" : "explicit")
             << ", alphaMax " << alphaMax_.value()
             << ", alphaMinFriction " << alphaMinFriction_.value()
             << ", residualAlpha " << residualAlpha_.value()
@@ -1005,6 +1051,28 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
         // gradient has the further part rho_s H grad(Theta), added here
         // explicitly (on the left-hand side, like the stress divergence).
         tEqn.ref() += rhoH()*fvc::grad(Theta_);
+
+        if (ThetaPressureImplicit_)
+        {
+            // ThetaPressureCoupling implicit: the force above holds Theta
+            // of the last step, and so the rise of Theta that the last
+            // step's compression made, a bulk viscosity zetaTheta applied
+            // explicitly; where zetaTheta deltaT/(alpha rho_s dx^2) > 1/2
+            // (dense cells above phic, where rho_s H is 1e7-1e8 kg/m^3)
+            // that explicit viscosity amplifies the velocity from step to
+            // step. The same viscosity on the velocity's change over this
+            // step, implicit, makes the step a backward-Euler one for it;
+            // it vanishes where U does not change (a steady state as it
+            // was, to the solver's tolerance). The explicit force is
+            // grad(zetaTheta div(u)); v1912 has no implicit grad-div of a
+            // vector, so the implicit part is the Laplacian
+            // div(zetaTheta grad(dU)), which holds grad(div(dU)) and damps
+            // the change's rotational part as well (an O(deltaT) change of
+            // the step, like the lag it replaces)
+            tEqn.ref() +=
+              - fvm::laplacian(zetaTheta_, U, "laplacian(zetaTheta,U)")
+              + fvc::laplacian(zetaTheta_, U.oldTime(), "laplacian(zetaTheta,U)");
+        }
     }
 
     return tEqn;
@@ -1236,6 +1304,25 @@ void Foam::RASModels::ChialvoSundaresanModel::correct()
         );
 
         nut_ = tnuI() + nuYield_;
+
+        if (ThetaPressureImplicit_)
+        {
+            // ThetaPressureCoupling implicit (beyond the paper): Theta's
+            // equation over one step with the compression work
+            // -rho_s H Theta div(u) of Eq. (47) explicit and the dissipation
+            // gammaCoeff Theta implicit gives
+            //   (1.5 alpha rho_s + gammaCoeff deltaT) dTheta
+            //       = -rho_s H Theta div(u) deltaT,
+            // so the pressure rho_s H dTheta of the next step is
+            // -zetaTheta div(u): a bulk viscosity (docs/cpp.md "The implicit
+            // Theta coupling")
+            const volScalarField alphaR(max(alpha, residualAlpha_));
+            const dimensionedScalar deltaT(runTime_.deltaT());
+            const dimensionedScalar gammaCoeff0(gammaCoeff.dimensions(), Zero);
+            zetaTheta_ =
+                sqr(PsCoeff)*max(Theta_, 0*ThetaSmall)*deltaT
+               /(1.5*rho*alphaR + max(gammaCoeff, gammaCoeff0)*deltaT);
+        }
 
         // Frictional pressure and viscosity, as in kineticTheory
         volScalarField pf

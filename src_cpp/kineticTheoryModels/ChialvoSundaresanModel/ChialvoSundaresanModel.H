@@ -187,6 +187,14 @@ class ChialvoSundaresanModel
             //  phase-pressure term pPrime grad(alpha) leaves out
             Switch ThetaPressureGradient_;
 
+            //- ThetaPressureCoupling implicit: the response of the Theta
+            //  part of the pressure to the step's compression, a bulk
+            //  viscosity zetaTheta_, taken implicitly on the velocity's
+            //  change over the step (beyond the paper; needs
+            //  ThetaPressureGradient on; docs/cpp.md "The implicit Theta
+            //  coupling")
+            bool ThetaPressureImplicit_;
+
             //- Maximum packing phase-fraction (frictional stress model)
             dimensionedScalar alphaMax_;
 
@@ -242,6 +250,13 @@ class ChialvoSundaresanModel
             //  -reconstruct(interpolate(pPrime) snGrad(alpha) |Sf|) [N/m^3]
             //  (with writeDiagnostics, every correct(), for momentum budgets)
             volVectorField phasePressureForce_;
+
+            //- With ThetaPressureCoupling implicit, the bulk viscosity of the
+            //  Theta pressure's response over one step, (rho_s H)^2 Theta
+            //  deltaT/(1.5 alpha rho_s + max(gammaCoeff, 0) deltaT)
+            //  [kg/m/s], of the last correct(); 0 otherwise (diagnostic
+            //  zetaTheta.<phase>)
+            volScalarField zetaTheta_;
 
             //- The rotational temperature Theta_r [m^2/s^2], transported
             //  with shearCorrection shearRatioRoughSpheres only (field
@@ -327,6 +342,18 @@ class ChialvoSundaresanModel
 
 
 public:
+
+    //- ThetaPressureCoupling: the Theta part of the pressure force taken
+    //  explicitly (Theta of the last step), or with its response to the
+    //  step's compression implicit in the velocity
+    enum class ThetaPressureCouplingType
+    {
+        explicitCoupling,
+        implicitCoupling
+    };
+
+    //- The names of ThetaPressureCoupling: explicit, implicit
+    static const Enum<ThetaPressureCouplingType> ThetaPressureCouplingNames;
 
     //- Runtime type information
     TypeName("ChialvoSundaresan");
