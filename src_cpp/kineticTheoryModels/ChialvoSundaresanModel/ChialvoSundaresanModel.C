@@ -1067,8 +1067,9 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
             // grad(zetaTheta div(u)); v1912 has no implicit grad-div of a
             // vector, so the implicit part is the Laplacian
             // div(zetaTheta grad(dU)), which holds grad(div(dU)) and damps
-            // the change's rotational part as well (an O(deltaT) change of
-            // the step, like the lag it replaces)
+            // the change's rotational part as well; both are small changes
+            // of the step only where zetaTheta deltaT/(alpha rho_s dx^2) is
+            // small (in reactingFluidisedBed it reaches 2e4: docs/cpp.md)
             tEqn.ref() +=
               - fvm::laplacian(zetaTheta_, U, "laplacian(zetaTheta,U)")
               + fvc::laplacian(zetaTheta_, U.oldTime(), "laplacian(zetaTheta,U)");
