@@ -5,14 +5,14 @@ With `ThetaPressureGradient on` the model adds ρs H ∇Θ to the particles' mom
 ρs H = ps/Θ is 10⁷–10⁸ kg/m³ and the dissipation slaves Θ to the compression work of
 Eq. (47), so that force holds the last step's −ρs H Θ ∇·u: a bulk viscosity
 zetaTheta = (ρs H)² Θ Δt/(1.5 α ρs + max(gammaCoeff, 0) Δt), applied explicitly, and
-unstable where zetaTheta Δt/(α ρs Δx²) > 1/2 (docs/cpp.md "The implicit Theta
-coupling"). `ThetaPressureCoupling implicit` adds the same viscosity implicitly on
+unstable where zetaTheta Δt/(α ρs Δx²) exceeds about 1/2 (docs/cpp.md "The implicit
+Theta coupling"). `ThetaPressureCoupling implicit` adds the same viscosity implicitly on
 the velocity's change over the step.
 
 Checks:
-- a closed box of the reacting bed's particles at rest at α = 0.6 > φc(0.3) = 0.596,
-  no gravity, the gas at rest, Θ = 1e-5 m²/s² with a hotter wall (the bed's inlet
-  condition Θ = 1e-4): with the explicit coupling it runs away within twenty
+- a box (the bed's patches, no gas inflow) of the reacting bed's particles at rest at
+  α = 0.6 > φc(0.3) = 0.596, no gravity, the gas at rest, Θ = 1e-5 m²/s² with a hotter
+  inlet face (the bed's inlet condition Θ = 1e-4): with the explicit coupling it runs away within twenty
   steps (negative control: the solver stops, or α leaves [0, 1]); with the implicit
   coupling it stays bounded (α of every corrector below the solver's alphaMax);
 - in steady homogeneous shear the velocity does not change from step to step, so the

@@ -1056,9 +1056,9 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
         {
             // ThetaPressureCoupling implicit: the force above holds Theta
             // of the last step, and so the rise of Theta that the last
-            // step's compression made, a bulk viscosity zetaTheta applied
-            // explicitly; where zetaTheta deltaT/(alpha rho_s dx^2) > 1/2
-            // (dense cells above phic, where rho_s H is 1e7-1e8 kg/m^3)
+            // step's compression made: a bulk viscosity zetaTheta applied
+            // explicitly. Where zetaTheta deltaT/(alpha rho_s dx^2) exceeds
+            // about 1/2 (dense cells above phic, rho_s H 1e7-1e8 kg/m^3)
             // that explicit viscosity amplifies the velocity from step to
             // step. The same viscosity on the velocity's change over this
             // step, implicit, makes the step a backward-Euler one for it;
@@ -1067,7 +1067,7 @@ Foam::RASModels::ChialvoSundaresanModel::divDevRhoReff
             // grad(zetaTheta div(u)); v1912 has no implicit grad-div of a
             // vector, so the implicit part is the Laplacian
             // div(zetaTheta grad(dU)), which holds grad(div(dU)) and damps
-            // the change's rotational part as well; both are small changes
+            // the change's rotational part as well. Both are small changes
             // of the step only where zetaTheta deltaT/(alpha rho_s dx^2) is
             // small (in reactingFluidisedBed it reaches 2e4: docs/cpp.md)
             tEqn.ref() +=

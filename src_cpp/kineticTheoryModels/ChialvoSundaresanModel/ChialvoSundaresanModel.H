@@ -254,8 +254,8 @@ class ChialvoSundaresanModel
             //- With ThetaPressureCoupling implicit, the bulk viscosity of the
             //  Theta pressure's response over one step, (rho_s H)^2 Theta
             //  deltaT/(1.5 alpha rho_s + max(gammaCoeff, 0) deltaT)
-            //  [kg/m/s], of the last correct(); 0 otherwise (diagnostic
-            //  zetaTheta.<phase>)
+            //  [kg/m/s], of the last correct(); 0 otherwise (written as
+            //  zetaTheta.<phase> with writeDiagnostics on and this option)
             volScalarField zetaTheta_;
 
             //- The rotational temperature Theta_r [m^2/s^2], transported
