@@ -24,11 +24,13 @@ from __future__ import annotations
 import math
 import re
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from cpp_cases.foamcase import ROOT, lib_path, read_field, run, set_control
+from cpp_cases.foamcase import ROOT, clone, lib_path, read_field, run, set_control
+from mkt.validation.chute_foam import SECANT_SCHEME
 
 pytestmark = pytest.mark.openfoam
 
@@ -59,11 +61,12 @@ _ALPHA = re.compile(r"^alpha\.particles volume fraction = \S+\s+Min\([^)]*\) = (
                     r"\s+Max\([^)]*\) = (\S+)", re.M)
 
 
-def _box(dest, coupling: str) -> tuple[int, float, float, str]:
-    """Run the box; (exit code, min and max alpha of every corrector, log)."""
+def _prepare(dest: Path) -> Path:
+    """The box without its coupling: meshed, at rest, the reacting bed's settings with
+    the onset at phic, the secant and ThetaPressureGradient on."""
     from foamlib import FoamFieldFile, FoamFile
 
-    case = dest / coupling
+    case = dest / "base"
     shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
         "processor*", "log.*", "polyMesh", "postProcessing", "[1-9]*", "*.orig"))
     (case / "system" / "blockMeshDict").write_text(BLOCKMESH)
@@ -82,15 +85,22 @@ def _box(dest, coupling: str) -> tuple[int, float, float, str]:
     s = tp.read_text()
     s, n = re.subn(r"alphaMinFriction\s+[^;]*;", "alphaMinFriction 0.596;", s)
     assert n == 1
-    s = s.replace("equilibrium             off;",
-                  "equilibrium             off;\n        ThetaPressureGradient on;\n"
-                  f"        ThetaPressureCoupling {coupling};")
-    tp.write_text(s)
+    tp.write_text(s.replace("equilibrium             off;",
+                            "equilibrium             off;\n        ThetaPressureGradient on;"))
     sch = case / "system" / "fvSchemes"
-    sch.write_text(sch.read_text().replace(
-        "default     linear;",
-        'default     linear;\n    "interpolate\\(.*pPrime\\.particles.*\\)" '
-        "phasePressureSecant particles;"))
+    sch.write_text(sch.read_text().replace("default     linear;\n",
+                                           "default     linear;\n" + SECANT_SCHEME))
+    return case
+
+
+def _box(base: Path, coupling: str) -> tuple[int, float, float, str]:
+    """Run a copy of the prepared box with the coupling; (exit code, min and max alpha
+    of every corrector, log)."""
+    case = clone(base, base.parent / coupling)
+    tp = case / "constant" / "turbulenceProperties.particles"
+    tp.write_text(tp.read_text().replace(
+        "ThetaPressureGradient on;",
+        f"ThetaPressureGradient on;\n        ThetaPressureCoupling {coupling};"))
     proc = run(case, [SOLVER], "log.solver", check=False, timeout=900)
     log = (case / "log.solver").read_text(errors="replace")
     found = [(float(a), float(b)) for a, b in _ALPHA.findall(log)]
@@ -100,13 +110,14 @@ def _box(dest, coupling: str) -> tuple[int, float, float, str]:
 
 
 def test_explicit_coupling_runs_away_implicit_stays_bounded(tmp_path):
-    rc, lo, hi, log = _box(tmp_path, "explicit")
+    base = _prepare(tmp_path)
+    rc, lo, hi, log = _box(base, "explicit")
     assert "ThetaPressureCoupling explicit" in log
     # negative control: the explicit coupling's runaway (measured: a floating-point
     # exception at t = 0.0019 s, alpha 1.09 in a corrector before it)
     assert rc != 0 or hi > 1 or lo < 0, (rc, lo, hi)
 
-    rc, lo, hi, log = _box(tmp_path, "implicit")
+    rc, lo, hi, log = _box(base, "implicit")
     assert "ThetaPressureCoupling implicit" in log
     assert rc == 0, log[-3000:]
     assert 0 < lo and hi < ALPHA_MAX, (lo, hi)
