@@ -679,7 +679,12 @@ Foam::RASModels::ChialvoSundaresanModel::ChialvoSundaresanModel
                ]
             << ", ThetaPressureGradient " << ThetaPressureGradient_
             << ", ThetaPressureCoupling "
-            << (ThetaPressureImplicit_ ? "implicit" : "explicit")
+            << ThetaPressureCouplingNames
+               [
+                   ThetaPressureImplicit_
+                 ? ThetaPressureCouplingType::implicitCoupling
+                 : ThetaPressureCouplingType::explicitCoupling
+               ]
             << ", alphaMax " << alphaMax_.value()
             << ", alphaMinFriction " << alphaMinFriction_.value()
             << ", residualAlpha " << residualAlpha_.value()
